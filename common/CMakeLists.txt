@@ -1,0 +1,14 @@
+# Freestanding C++: the control law, observers, models and formats shared by firmware and host.
+add_library(turner_common STATIC
+  src/arm_model.cpp
+  src/bilateral_controller.cpp
+  src/controller_config.cpp
+  src/crc32.cpp
+  src/four_channel_law.cpp
+  src/limit_report.cpp
+  src/reaction_force_observer.cpp
+  src/scalar.cpp
+  src/text_buffer.cpp
+)
+target_include_directories(turner_common PUBLIC include)
+turner_embedded_code(turner_common)

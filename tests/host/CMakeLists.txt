@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(turner-tests-common
+  bilateral_rig_test.cpp
+  controller_config_test.cpp
+  crc32_test.cpp
+  disturbance_observer_test.cpp
+  four_channel_law_test.cpp
+  limit_report_test.cpp
+  pseudo_differentiator_test.cpp
+  reaction_force_observer_test.cpp
+  scalar_test.cpp
+  text_buffer_test.cpp
+)
+target_link_libraries(turner-tests-common PRIVATE turner_common GTest::gtest_main)
+turner_host_code(turner-tests-common)
+gtest_discover_tests(turner-tests-common DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
