@@ -35,19 +35,20 @@ foreach(target IN LISTS TURNER_TARGETS)
 endforeach()
 
 # turner_target_test(NAME IMAGE [EXPECT_FROM host-executable]): runs a target image under
-# QEMU on each CPU; with EXPECT_FROM its output must equal the host program's, byte for byte.
+# QEMU on each CPU, in instruction-counting mode (virtual time, idle skipped, repeatable);
+# with EXPECT_FROM its output must equal the host program's, byte for byte.
 set(TURNER_QEMU_RUN ${PROJECT_SOURCE_DIR}/tools/qemu-run)
 function(turner_target_test name image)
   cmake_parse_arguments(ARG "" "EXPECT_FROM" "" ${ARGN})
   foreach(target IN LISTS TURNER_TARGETS)
-    set(elf ${TURNER_TARGET_DIR_${target}}/${image}.elf)
+    set(elf ${TURNER_TARGET_DIR_${target}}/images/${image}.elf)
     if(ARG_EXPECT_FROM)
       add_test(NAME ${target}.${name}
-               COMMAND ${TURNER_QEMU_RUN} --machine ${TURNER_QEMU_MACHINE_${target}} --expect-from
+               COMMAND ${TURNER_QEMU_RUN} --machine ${TURNER_QEMU_MACHINE_${target}} --icount --expect-from
                        $<TARGET_FILE:${ARG_EXPECT_FROM}> ${elf})
     else()
       add_test(NAME ${target}.${name}
-               COMMAND ${TURNER_QEMU_RUN} --machine ${TURNER_QEMU_MACHINE_${target}} ${elf})
+               COMMAND ${TURNER_QEMU_RUN} --machine ${TURNER_QEMU_MACHINE_${target}} --icount ${elf})
     endif()
     set_tests_properties(${target}.${name} PROPERTIES LABELS "target;${target}" TIMEOUT 120)
   endforeach()

@@ -15,9 +15,10 @@ function(turner_firmware_image name)
   turner_embedded_code(${name})
 
   # Call-graph files of every object that can be in the image, for the stack analysis.
-  set(objects $<TARGET_OBJECTS:${name}> $<TARGET_OBJECTS:turner_common>)
+  # Joined with '|' because a ';' list would be split into separate command arguments.
+  set(objects "$<JOIN:$<TARGET_OBJECTS:${name}>,|>|$<JOIN:$<TARGET_OBJECTS:turner_hal_cortex_m>,|>")
   foreach(lib IN LISTS ARG_LIBRARIES)
-    list(APPEND objects $<TARGET_OBJECTS:${lib}>)
+    string(APPEND objects "|$<JOIN:$<TARGET_OBJECTS:${lib}>,|>")
   endforeach()
   add_custom_command(TARGET ${name} POST_BUILD
     COMMAND ${CMAKE_COMMAND}
@@ -28,6 +29,5 @@ function(turner_firmware_image name)
       -DSTACK_TOOL=${TURNER_STACK_TOOL}
       "-DOBJECTS=${objects}"
       -P ${TURNER_CHECK_IMAGE_SCRIPT}
-    COMMAND_EXPAND_LISTS
     VERBATIM)
 endfunction()

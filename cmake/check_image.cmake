@@ -58,6 +58,7 @@ message(STATUS "${image} (${TARGET_NAME}): flash ${flash} B, RAM ${ram} B static
 
 if(STACK_TOOL)
   set(call_graphs "")
+  string(REPLACE "|" ";" OBJECTS "${OBJECTS}")
   foreach(object IN LISTS OBJECTS)
     string(REGEX REPLACE "\\.(o|obj)$" ".ci" ci "${object}")
     if(EXISTS ${ci})

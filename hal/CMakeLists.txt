@@ -10,3 +10,7 @@ else()
   target_link_libraries(turner_hal_host PUBLIC turner_hal)
   turner_host_code(turner_hal_host)
 endif()
+
+add_library(turner_hal_model INTERFACE)
+target_include_directories(turner_hal_model INTERFACE model/include)
+target_link_libraries(turner_hal_model INTERFACE turner_hal)

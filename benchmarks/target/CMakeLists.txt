@@ -1,1 +1,2 @@
-
+# On-target benchmarks: run with tools/qemu-run --icount (./run bench does).
+turner_firmware_image(control-tick-bench SOURCES control_tick_bench.cpp LIBRARIES turner_common)

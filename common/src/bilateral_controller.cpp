@@ -2,16 +2,14 @@
 
 namespace turner::control {
 
-Expected<BilateralController, ConfigError> BilateralController::create(const ControllerConfig& config) {
-  if (const auto error = validate(config)) return Unexpected{*error};
-  return BilateralController(config);
-}
-
-BilateralController::BilateralController(const ControllerConfig& config)
-    : config_(config),
-      leader_observer_(config.leader, config.cutoff_rad_s, config.period_s),
-      follower_observer_(config.follower, config.cutoff_rad_s, config.period_s) {
+std::optional<ConfigError> BilateralController::configure(const ControllerConfig& config) {
+  if (const auto error = validate(config)) return error;
+  config_ = config;
+  leader_observer_ = ReactionForceObserver(config.leader, config.cutoff_rad_s, config.period_s);
+  follower_observer_ = ReactionForceObserver(config.follower, config.cutoff_rad_s, config.period_s);
+  configured_ = true;
   reset(PerJoint<float>{}, PerJoint<float>{});
+  return std::nullopt;
 }
 
 void BilateralController::reset(const PerJoint<float>& theta_leader, const PerJoint<float>& theta_follower) {
@@ -25,6 +23,10 @@ void BilateralController::reset(const PerJoint<float>& theta_leader, const PerJo
 
 void BilateralController::finish(ArmStep& arm, const ReactionForceObserver& observer,
                                  const PerJoint<float>& tau_ref) const {
+  if (!configured_) {
+    arm = ArmStep{};
+    return;
+  }
   arm.response = observer.response();
   arm.tau_dis = observer.disturbance();
   arm.tau_ref = tau_ref;

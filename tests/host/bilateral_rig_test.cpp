@@ -47,14 +47,14 @@ struct Figures {
 };
 
 Figures run(const control::ControllerConfig& config = control::paper_config()) {
-  auto controller = control::BilateralController::create(config);
-  EXPECT_TRUE(controller.has_value());
-  plant::BilateralRig rig(*controller, kStart, hand(), plant::Wall{0, kWall_rad, kWallStiffness, 0.2f});
+  control::BilateralController controller;
+  EXPECT_FALSE(controller.configure(config).has_value());
+  plant::BilateralRig rig(controller, kStart, hand(), plant::Wall{0, kWall_rad, kWallStiffness, 0.2f});
   Figures f;
   constexpr int kTicks = 2500;  // 5 s
   constexpr int kAveraged = 500;
   for (int k = 0; k < kTicks; ++k) {
-    const float t = static_cast<float>(k) * controller->config().period_s;
+    const float t = static_cast<float>(k) * controller.config().period_s;
     const auto& s = rig.step(target(t));
     if (rig.follower().theta()[0] < kWall_rad) {
       for (std::size_t i = 0; i < kJointCount; ++i) {

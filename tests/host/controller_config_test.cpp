@@ -9,6 +9,7 @@
 
 namespace {
 
+using namespace turner;
 using namespace turner::control;
 
 std::string text(const ConfigError& e) {
@@ -82,13 +83,29 @@ TEST(ControllerConfig, OtherRangeChecks) {
   EXPECT_EQ(text(*validate(c)), "leader friction D of joint 1 must not be negative");
 }
 
-TEST(ControllerConfig, ControllerCreationReportsTheError) {
+TEST(ControllerConfig, ConfiguringAControllerReportsTheErrorAndKeepsThePreviousConfiguration) {
+  BilateralController controller;
+  ASSERT_FALSE(controller.configure(paper_config()).has_value());
   ControllerConfig c = paper_config();
   c.gains.kd[1] = 0.0f;
-  const auto controller = BilateralController::create(c);
-  ASSERT_FALSE(controller.has_value());
-  EXPECT_EQ(controller.error().parameter, ConfigParameter::kd);
-  EXPECT_EQ(controller.error().index, 2);
+  const auto error = controller.configure(c);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->parameter, ConfigParameter::kd);
+  EXPECT_EQ(error->index, 2);
+  EXPECT_TRUE(controller.configured());
+  EXPECT_EQ(controller.config().gains.kd[1], 28.0f);
+}
+
+TEST(ControllerConfig, AnUnconfiguredControllerCommandsNoTorque) {
+  BilateralController controller;
+  EXPECT_FALSE(controller.configured());
+  PerJoint<float> theta{};
+  theta.fill(0.5f);
+  const auto& step = controller.tick(theta, PerJoint<float>{});
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    EXPECT_EQ(step.leader.tau_motor[i], 0.0f);
+    EXPECT_EQ(step.follower.tau_motor[i], 0.0f);
+  }
 }
 
 TEST(ControllerConfig, DescribeTruncatesToTheBuffer) {

@@ -15,26 +15,26 @@ namespace {
 using namespace turner;
 
 TEST(ReactionForceObserver, RecoversAKnownExternalTorqueWithin2Percent) {
-  auto controller = control::BilateralController::create(control::paper_config());
-  ASSERT_TRUE(controller.has_value());
+  control::BilateralController controller;
+  ASSERT_FALSE(controller.configure(control::paper_config()).has_value());
   const PerJoint<float> start = {0.0f, 0.4f, 0.0f, -1.2f, 0.0f, 0.3f, 0.0f, 0.2f};
   const PerJoint<float> external = {0.30f, 0.80f, 0.20f, 0.40f, 0.10f, -0.15f, 0.12f, 0.05f};
   const PerJoint<float> speed = {0.5f, 0.0f, 0.0f, 0.0f, -0.6f, 0.0f, 0.0f, 0.0f};  // [rad/s]
-  plant::DecoupledArmPlant arm(controller->config().follower, start);
-  controller->reset(arm.encoder(4096.0f), arm.encoder(4096.0f));
+  plant::DecoupledArmPlant arm(controller.config().follower, start);
+  controller.reset(arm.encoder(4096.0f), arm.encoder(4096.0f));
 
   constexpr int kTicks = 2000;  // 4 s: the first 3 s settle, the last second is averaged
   PerJoint<double> mean{};
   PerJoint<double> mean_omega{};
   for (int k = 0; k < kTicks; ++k) {
-    const float t = static_cast<float>(k) * controller->config().period_s;
+    const float t = static_cast<float>(k) * controller.config().period_s;
     control::ArmResponse command{};
     for (std::size_t i = 0; i < kJointCount; ++i) {
       command.theta[i] = start[i] + speed[i] * t;
       command.omega[i] = speed[i];
     }
-    const auto& step = controller->tick_follower(command, arm.encoder(4096.0f));
-    arm.advance(step.tau_motor, controller->config().period_s, 20,
+    const auto& step = controller.tick_follower(command, arm.encoder(4096.0f));
+    arm.advance(step.tau_motor, controller.config().period_s, 20,
                 [&](const PerJoint<float>&, const PerJoint<float>&) { return external; });
     if (k >= kTicks - 500) {
       for (std::size_t i = 0; i < kJointCount; ++i) {

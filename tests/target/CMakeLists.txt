@@ -1,1 +1,12 @@
-
+# Programs that run on the host and on each Cortex-M under QEMU and must print the same.
+if(CMAKE_CROSSCOMPILING)
+  turner_firmware_image(controller-vectors SOURCES controller_vectors.cpp LIBRARIES turner_common)
+else()
+  add_executable(controller-vectors controller_vectors.cpp)
+  target_link_libraries(controller-vectors PRIVATE turner_common turner_hal_host)
+  turner_embedded_code(controller-vectors)
+  if(TURNER_CORTEX_M)
+    turner_target_test(controller_vectors controller-vectors EXPECT_FROM controller-vectors)
+    turner_target_test(firmware_teleop turner-firmware)
+  endif()
+endif()

@@ -7,7 +7,10 @@
 // code built without the flag), indirect calls, and recursion. The worst case of the image is
 // the deepest path of main plus the deepest interrupt path plus the exception frame the core
 // pushes (26 words when the FPU context is stacked, which lazy stacking reserves).
+#include <cxxabi.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -72,14 +75,20 @@ class CallGraph {
 
   std::string display(const std::string& name) const {
     const auto it = functions_.find(name);
-    return it != functions_.end() && !it->second.label.empty() ? it->second.label : name;
+    if (it != functions_.end() && !it->second.label.empty()) return it->second.label;
+    int status = 0;
+    char* demangled = abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status);
+    std::string out = status == 0 && demangled != nullptr ? demangled : name;
+    std::free(demangled);
+    return out;
   }
 
  private:
   Path walk(const std::string& name, std::set<std::string>& active) {
     if (name == "__indirect_call") return {};
     if (const auto it = memo_.find(name); it != memo_.end()) return it->second;
-    const auto found = functions_.find(name);
+    auto found = functions_.find(name);
+    if (found == functions_.end() || !found->second.frame_bytes) found = find_alias(name);
     if (found == functions_.end() || !found->second.frame_bytes) {
       unknown_.insert(name);
       return Path{0, {name + " (?)"}};
@@ -105,6 +114,20 @@ class CallGraph {
     result.chain.insert(result.chain.end(), best.chain.begin(), best.chain.end());
     memo_[name] = result;
     return result;
+  }
+
+  // GCC emits one body for a class's complete (C1/D1) and base (C2/D2) constructor or
+  // destructor and names only one in the call graph; calls may name the other.
+  std::map<std::string, Function>::iterator find_alias(const std::string& name) {
+    for (const auto& [from, to] : {std::pair{"C1E", "C2E"}, {"C2E", "C1E"}, {"D1E", "D2E"}, {"D2E", "D1E"}}) {
+      const auto at = name.find(from);
+      if (at == std::string::npos) continue;
+      std::string other = name;
+      other.replace(at, 3, to);
+      const auto it = functions_.find(other);
+      if (it != functions_.end() && it->second.frame_bytes) return it;
+    }
+    return functions_.end();
   }
 
   std::map<std::string, Function> functions_;

@@ -4,14 +4,14 @@
 // The applied (limited) torque is what the DOB sees in the next period, so saturation does
 // not corrupt the disturbance estimate.
 //
-// Memory: about 1 KiB, all inside the object; no call allocates.
+// Memory: about 1.8 KiB, all inside the object; no call allocates. The object is meant to
+// live in static storage and be configured in place, so no copy of it is ever made.
 #pragma once
 
 #include "turner/control/controller_config.hpp"
 #include "turner/control/four_channel_law.hpp"
 #include "turner/control/limit_report.hpp"
 #include "turner/control/reaction_force_observer.hpp"
-#include "turner/expected.hpp"
 
 namespace turner::control {
 
@@ -30,8 +30,15 @@ struct BilateralStep {
 
 class BilateralController {
  public:
-  // Refuses a configuration that validate() rejects, naming the parameter.
-  static Expected<BilateralController, ConfigError> create(const ControllerConfig& config);
+  // Unconfigured: ticks command zero torque until configure() succeeds.
+  BilateralController() = default;
+  BilateralController(const BilateralController&) = delete;
+  BilateralController& operator=(const BilateralController&) = delete;
+
+  // Takes a configuration that validate() accepts and resets both arms to rest at zero;
+  // otherwise keeps the previous one and returns the problem, naming the parameter.
+  std::optional<ConfigError> configure(const ControllerConfig& config);
+  [[nodiscard]] bool configured() const { return configured_; }
 
   // Both arms at rest at the given angles, the observers primed with the gravity load.
   void reset(const PerJoint<float>& theta_leader, const PerJoint<float>& theta_follower);
@@ -47,10 +54,10 @@ class BilateralController {
   [[nodiscard]] const ControllerConfig& config() const { return config_; }
 
  private:
-  explicit BilateralController(const ControllerConfig& config);
   void finish(ArmStep& arm, const ReactionForceObserver& observer, const PerJoint<float>& tau_ref) const;
 
-  ControllerConfig config_;
+  bool configured_ = false;
+  ControllerConfig config_{};
   ReactionForceObserver leader_observer_;
   ReactionForceObserver follower_observer_;
   BilateralStep step_{};

@@ -1,0 +1,23 @@
+// The joints of the two arms as the firmware sees them, whatever carries them (Dynamixel
+// buses, the MuJoCo plant, a model): angles in, torques out, once per control period.
+// Calls never block; they say whether they did the thing.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+
+#include "turner/robot/joints.hpp"
+
+namespace turner::hal {
+
+enum class Arm : std::uint8_t { leader, follower };
+
+template <typename T>
+concept JointBus = requires(T bus, Arm arm, const PerJoint<float>& torque, PerJoint<float>& angle) {
+  // The latest angles of one arm [rad]; false when none arrived this period.
+  { bus.read_angles(arm, angle) } -> std::same_as<bool>;
+  // Motor torques [N·m], held until the next write; false when they could not be sent.
+  { bus.write_torques(arm, torque) } -> std::same_as<bool>;
+};
+
+}  // namespace turner::hal
