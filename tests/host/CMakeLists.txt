@@ -13,6 +13,6 @@ add_executable(turner-tests-common
   scalar_test.cpp
   text_buffer_test.cpp
 )
-target_link_libraries(turner-tests-common PRIVATE turner_common GTest::gtest_main)
+target_link_libraries(turner-tests-common PRIVATE turner_common turner_sim GTest::gtest_main)
 turner_host_code(turner-tests-common)
 gtest_discover_tests(turner-tests-common DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)

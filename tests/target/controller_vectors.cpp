@@ -8,7 +8,7 @@
 #include "turner/control/bilateral_controller.hpp"
 #include "turner/hal/console.hpp"
 #include "turner/math/scalar.hpp"
-#include "turner/plant/bilateral_rig.hpp"
+#include "turner/plant/teleop_scenario.hpp"
 #include "turner/text/text_buffer.hpp"
 #include "xorshift.hpp"
 
@@ -89,21 +89,13 @@ void open_loop_vectors(control::BilateralController& controller) {
   }
 }
 
-// Closed loop: the hand-and-wall rig of the host tests.
+// Closed loop: the hand-and-wall teleoperation scenario of the host tests and tool.
 void rig_vectors(control::BilateralController& controller) {
-  const PerJoint<float> start = {0.0f, 0.3f, 0.0f, -1.2f, 0.0f, 0.4f, 0.0f, 0.3f};
-  plant::Hand hand{};
-  hand.stiffness.fill(5.0f);
-  hand.damping.fill(0.3f);
-  plant::BilateralRig rig(controller, start, hand, plant::Wall{0, 0.25f, 40.0f, 0.2f});
+  const plant::TeleopScenario scenario;
+  plant::BilateralRig rig(controller, plant::TeleopScenario::kStart, scenario.hand(), scenario.wall());
   codec::Crc32 crc;
   for (int k = 0; k < 2500; ++k) {
-    const float t = static_cast<float>(k) * 0.002f;
-    const float s = t >= 1.0f ? 1.0f : t * t * (3.0f - 2.0f * t);
-    PerJoint<float> target = start;
-    target[0] = 0.5f * s;
-    target[5] = start[5] + 0.4f * s;
-    const control::BilateralStep& step = rig.step(target);
+    const control::BilateralStep& step = rig.step(scenario.hand_target(static_cast<float>(k) * 0.002f));
     add(crc, step.leader);
     add(crc, step.follower);
     add(crc, rig.follower().theta());

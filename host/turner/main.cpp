@@ -1,0 +1,26 @@
+// turner: the host tool of the system: simulations, demonstrations, training and the device.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <exception>
+#include <stdexcept>
+
+#include "teleop_rig_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"turner: learning fast nonprehensile manipulation with bilateral control, on a CRANE-X7 pair"};
+  app.require_subcommand(1);
+  turner::cli::add_teleop_rig_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "turner: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "turner: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}
