@@ -1,7 +1,17 @@
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
+# Debian's mujoco CMake package names include paths of packages it does not depend on
+# (libqhull_r), so the library is found directly.
+find_library(TURNER_MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(TURNER_MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
+add_library(turner_mujoco INTERFACE)
+target_link_libraries(turner_mujoco INTERFACE ${TURNER_MUJOCO_LIBRARY})
+target_include_directories(turner_mujoco SYSTEM INTERFACE ${TURNER_MUJOCO_INCLUDE})
+
+add_subdirectory(nn)
 add_subdirectory(sim)
+add_subdirectory(sil)
 
 add_executable(turner
   turner/main.cpp

@@ -1,0 +1,38 @@
+// One recorded trial, a demonstration or an autonomous run: what the paper's learning uses
+// (Sec. IV-A, V-D). Both arms' θ, θ̇ and τ_res at the control rate, the commands (x, y, T),
+// and the labels the self-supervised loop derives from sensor data (success, completion
+// time). In a demonstration the leader is the operator's arm; in an autonomous run it is the
+// model's prediction the follower was commanded with.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "turner/control/arm_response.hpp"
+
+namespace turner::dataset {
+
+enum class EpisodeSource : std::uint8_t { demonstration, autonomous };
+
+struct EpisodeCommand {
+  double x_m = 0.0;           // object position on the plate, from the start image
+  double y_m = 0.0;
+  double completion_time_s = 0.0;  // T: the commanded task completion time
+};
+
+struct Episode {
+  std::string id;               // unique within a dataset, e.g. "demo-lower_left-T4-30g-1"
+  EpisodeSource source = EpisodeSource::demonstration;
+  std::string object;           // "pancake", "fried_egg", "hamburger_steak"
+  double mass_kg = 0.0;
+  std::uint64_t seed = 0;
+  double rate_hz = 500.0;       // samples per second of the traces
+  EpisodeCommand command;
+  bool success = false;                    // judged from the end image (Sec. V-B)
+  double measured_completion_time_s = -1;  // t_f from the θ2 reaction torque (Sec. V-A); < 0 if not found
+  std::vector<control::ArmResponse> leader;    // one entry per sample
+  std::vector<control::ArmResponse> follower;  // same length as leader
+};
+
+}  // namespace turner::dataset

@@ -1,0 +1,11 @@
+# The software-in-the-loop plant: the MuJoCo world, servos, operator, cameras and judges.
+add_library(turner_sil STATIC
+  src/kinematics.cpp
+  src/mjcf.cpp
+  src/scene.cpp
+  src/world.cpp
+)
+target_include_directories(turner_sil PUBLIC include)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(turner_sil PUBLIC turner_common turner_mujoco PRIVATE fmt::fmt Eigen3::Eigen)
+turner_host_code(turner_sil)

@@ -1,0 +1,52 @@
+// Forward and inverse kinematics of the follower's turner blade, computed on the MuJoCo
+// model itself (so they agree with the simulated arm exactly). θ3 is held at its hold angle
+// as in the controller, leaving six joints for the blade's six-dimensional pose.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "turner/robot/joints.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace turner::sil {
+
+using Vec3 = std::array<double, 3>;
+// Rotation as columns: the blade's length axis (forward), width axis, normal.
+using Rotation = std::array<Vec3, 3>;
+
+struct BladePose {
+  Vec3 position;
+  Rotation axes;
+};
+
+// A blade pose from the direction its length points in (horizontal, any yaw) and its pitch
+// (tip up positive) and roll (about its length, toward its left edge positive).
+BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, double roll_rad);
+
+class BladeKinematics {
+ public:
+  explicit BladeKinematics(const mjModel_* model);
+  ~BladeKinematics();
+  BladeKinematics(const BladeKinematics&) = delete;
+  BladeKinematics& operator=(const BladeKinematics&) = delete;
+
+  [[nodiscard]] BladePose forward(const PerJoint<double>& q) const;
+
+  // Joint angles that put the blade at the target, starting the search from seed; nothing
+  // when the target is out of reach or beyond a joint limit (residual above 1 mm / 0.01 rad).
+  [[nodiscard]] std::optional<PerJoint<double>> inverse(const BladePose& target, const PerJoint<double>& seed) const;
+
+ private:
+  const mjModel_* model_;
+  mjData_* data_;
+  PerJoint<int> qpos_{};
+  PerJoint<int> dof_{};
+  PerJoint<double> lower_{};
+  PerJoint<double> upper_{};
+  int site_ = 0;
+};
+
+}  // namespace turner::sil

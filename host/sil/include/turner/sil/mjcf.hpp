@@ -1,0 +1,42 @@
+// The MuJoCo model of the SIL world, written from the CRANE-X7's published kinematic and
+// inertial numbers with primitive geoms (its meshes are under a non-commercial licence):
+// the leader arm (which touches nothing), the follower arm holding the turner, the hot
+// plate, the tray, the two cameras and one object.
+#pragma once
+
+#include <string>
+
+#include "turner/sil/scene.hpp"
+
+namespace turner::sil {
+
+// Names shared between the model and the code that reads it.
+namespace mjcf_names {
+inline constexpr const char* kLeaderPrefix = "leader_";
+inline constexpr const char* kFollowerPrefix = "follower_";
+inline constexpr const char* kBladeSite = "follower_blade";
+inline constexpr const char* kObjectBody = "object";
+inline constexpr const char* kTrayBody = "tray";
+inline constexpr const char* kPlateCamera = "plate_camera";
+inline constexpr const char* kTrayCamera = "tray_camera";
+}  // namespace mjcf_names
+
+// Where the leader stands: beside the follower, far enough away that the two never meet.
+inline constexpr double kLeaderBaseY_m = 1.2;
+
+// The turner held rigidly in the follower's hand: a handle along the hand's axis and a blade
+// cranked by kCrank_rad so that it lies flat while the handle points down at the plate.
+struct Turner {
+  static constexpr double kHandleStart_m = 0.040;  // from the hand origin, along its axis
+  static constexpr double kHandleLength_m = 0.140;
+  static constexpr double kCrank_rad = -0.436;     // 25°, toward the hand's −x
+  static constexpr double kBladeLength_m = 0.100;
+  static constexpr double kBladeHalfWidth_m = 0.045;
+  static constexpr double kBladeThickness_m = 0.001;
+  static constexpr double kMass_kg = 0.060;
+  static constexpr double kFriction = 0.22;
+};
+
+std::string world_mjcf(const ObjectSpec& object);
+
+}  // namespace turner::sil

@@ -1,0 +1,80 @@
+// The MuJoCo world of the SIL plant: both arms, the scene and one object, stepped at 1 ms.
+// Joint torques go in as motor commands; the operator's hand acts on the leader's joints as
+// applied generalised forces. Everything read here is ground truth; what the firmware sees
+// passes through the servo model (servo.hpp).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "turner/robot/joints.hpp"
+#include "turner/sil/scene.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace turner::sil {
+
+enum class ArmSide : int { leader, follower };
+
+struct ObjectPose {
+  double x_m, y_m, z_m;
+  double qw, qx, qy, qz;
+};
+
+class World {
+ public:
+  // Throws std::runtime_error with MuJoCo's message if the model does not load.
+  explicit World(const ObjectSpec& object);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  static constexpr double kTimestep_s = 0.001;
+
+  // Both arms at rest at the given angles, the object resting on the plate at (x, y) turned
+  // by yaw. Throws std::invalid_argument when the object would not lie on the plate.
+  void reset(const PerJoint<double>& leader, const PerJoint<double>& follower, PlanarPosition object,
+             double object_yaw_rad);
+
+  // One physics step under motor torques (clamped to the servos' stall torques by the model)
+  // and the operator's hand torques on the leader.
+  void step(const PerJoint<double>& leader_torque, const PerJoint<double>& follower_torque,
+            const PerJoint<double>& hand_torque);
+
+  [[nodiscard]] double time() const;
+  [[nodiscard]] PerJoint<double> angles(ArmSide arm) const;
+  [[nodiscard]] PerJoint<double> velocities(ArmSide arm) const;
+  [[nodiscard]] ObjectPose object_pose() const;
+  [[nodiscard]] const ObjectSpec& object() const { return object_; }
+
+  // Ground truth for the paper's measurements: whether the object touches the tray now, and
+  // whether it rests on it (supported by the tray alone, nearly still).
+  [[nodiscard]] bool object_touches_tray() const;
+  [[nodiscard]] bool object_rests_on_tray() const;
+
+  // Position and orientation (3×3, row-major, columns = blade length, width, normal) of the
+  // turner blade's centre.
+  struct Frame {
+    std::array<double, 3> position;
+    std::array<double, 9> rotation;
+  };
+  [[nodiscard]] Frame blade_frame() const;
+
+  mjModel_* model() const { return model_; }
+  mjData_* data() const { return data_; }
+
+ private:
+  ObjectSpec object_;
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  PerJoint<int> qpos_[2]{};  // qpos address of each joint, per arm
+  PerJoint<int> dof_[2]{};
+  PerJoint<int> actuator_[2]{};
+  int object_qpos_ = 0;
+  int object_body_ = 0;
+  int tray_body_ = 0;
+  int blade_site_ = 0;
+};
+
+}  // namespace turner::sil

@@ -1,0 +1,128 @@
+#include "turner/sil/kinematics.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "turner/sil/mjcf.hpp"
+
+namespace turner::sil {
+namespace {
+
+// The joints the solver moves: all of the arm but θ3 (held) and the gripper.
+constexpr std::array<std::size_t, 6> kSolved = {0, 1, 3, 4, 5, 6};
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
+  // Rodrigues' formula for a unit axis.
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  const Vec3 k_cross_v = cross(axis, v);
+  const double k_dot_v = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+  Vec3 out{};
+  for (std::size_t i = 0; i < 3; ++i) out[i] = v[i] * c + k_cross_v[i] * s + axis[i] * k_dot_v * (1 - c);
+  return out;
+}
+
+}  // namespace
+
+BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, double roll_rad) {
+  Vec3 length = {std::cos(yaw_rad), std::sin(yaw_rad), 0.0};
+  Vec3 width = {-std::sin(yaw_rad), std::cos(yaw_rad), 0.0};
+  Vec3 normal = {0.0, 0.0, 1.0};
+  // Pitch about the width axis (tip up for positive pitch), then roll about the new length.
+  length = rotate(length, width, -pitch_rad);
+  normal = rotate(normal, width, -pitch_rad);
+  width = rotate(width, length, roll_rad);
+  normal = rotate(normal, length, roll_rad);
+  return {position, {length, width, normal}};
+}
+
+BladeKinematics::BladeKinematics(const mjModel_* model) : model_(model), data_(mj_makeData(model)) {
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const std::string name = std::string(mjcf_names::kFollowerPrefix) + "joint" + std::to_string(i + 1);
+    const int j = mj_name2id(model, mjOBJ_JOINT, name.c_str());
+    if (j < 0) throw std::runtime_error("SIL model has no " + name);
+    qpos_[i] = model->jnt_qposadr[j];
+    dof_[i] = model->jnt_dofadr[j];
+    lower_[i] = model->jnt_range[2 * j];
+    upper_[i] = model->jnt_range[2 * j + 1];
+  }
+  site_ = mj_name2id(model, mjOBJ_SITE, mjcf_names::kBladeSite);
+  if (site_ < 0) throw std::runtime_error("SIL model has no blade site");
+}
+
+BladeKinematics::~BladeKinematics() { mj_deleteData(data_); }
+
+BladePose BladeKinematics::forward(const PerJoint<double>& q) const {
+  for (std::size_t i = 0; i < kJointCount; ++i) data_->qpos[qpos_[i]] = q[i];
+  mj_kinematics(model_, data_);
+  BladePose p{};
+  const double* x = data_->site_xpos + 3 * site_;
+  const double* r = data_->site_xmat + 9 * site_;  // row-major
+  p.position = {x[0], x[1], x[2]};
+  for (std::size_t c = 0; c < 3; ++c) p.axes[c] = {r[c], r[3 + c], r[6 + c]};
+  return p;
+}
+
+std::optional<PerJoint<double>> BladeKinematics::inverse(const BladePose& target, const PerJoint<double>& seed) const {
+  PerJoint<double> q = seed;
+  // MuJoCo writes Jacobians row-major.
+  using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  Jacobian jp(3, model_->nv);
+  Jacobian jr(3, model_->nv);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const BladePose now = forward(q);
+    Eigen::Matrix<double, 6, 1> error;
+    for (std::size_t k = 0; k < 3; ++k) error(static_cast<int>(k)) = target.position[k] - now.position[k];
+    // Orientation error: half the sum of the axis cross products (small-angle rotation vector).
+    Vec3 rotation{};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Vec3 e = cross(now.axes[c], target.axes[c]);
+      for (std::size_t k = 0; k < 3; ++k) rotation[k] += 0.5 * e[k];
+    }
+    for (std::size_t k = 0; k < 3; ++k) error(3 + static_cast<int>(k)) = rotation[k];
+    if (error.head<3>().norm() < 1e-5 && error.tail<3>().norm() < 1e-4) return q;
+
+    mj_comPos(model_, data_);
+    mj_jacSite(model_, data_, jp.data(), jr.data(), site_);
+    Eigen::Matrix<double, 6, 6> jacobian;
+    for (std::size_t c = 0; c < kSolved.size(); ++c) {
+      const int dof = dof_[kSolved[c]];
+      jacobian.block<3, 1>(0, static_cast<int>(c)) = jp.col(dof);
+      jacobian.block<3, 1>(3, static_cast<int>(c)) = jr.col(dof);
+    }
+    // Damped least squares: well-behaved near singular postures.
+    constexpr double kDamping = 0.02;
+    Eigen::Matrix<double, 6, 1> step =
+        jacobian.transpose() *
+        (jacobian * jacobian.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity())
+            .ldlt()
+            .solve(error);
+    // Far from the target the linearisation is poor: limit each step to 0.2 rad per joint.
+    const double largest = step.cwiseAbs().maxCoeff();
+    if (largest > 0.2) step *= 0.2 / largest;
+    for (std::size_t c = 0; c < kSolved.size(); ++c) {
+      const std::size_t i = kSolved[c];
+      q[i] = std::clamp(q[i] + step(static_cast<int>(c)), lower_[i], upper_[i]);
+    }
+  }
+  const BladePose reached = forward(q);
+  double position_error = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) position_error += std::pow(target.position[k] - reached.position[k], 2);
+  double angle_error = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const Vec3 e = cross(reached.axes[c], target.axes[c]);
+    angle_error = std::max(angle_error, std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]));
+  }
+  if (std::sqrt(position_error) < 1e-3 && angle_error < 1e-2) return q;
+  return std::nullopt;
+}
+
+}  // namespace turner::sil

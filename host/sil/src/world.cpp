@@ -1,0 +1,160 @@
+#include "turner/sil/world.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "turner/sil/mjcf.hpp"
+
+namespace turner::sil {
+namespace {
+
+mjModel* load(const std::string& xml) {
+  constexpr const char* kName = "turner_sil.xml";
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), kName);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) throw std::runtime_error(std::string("MuJoCo rejected the SIL world model: ") + error);
+  return m;
+}
+
+int require_id(const mjModel* m, int type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error("SIL world model has no " + name);
+  return id;
+}
+
+const char* prefix(ArmSide arm) {
+  return arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
+}
+
+}  // namespace
+
+World::World(const ObjectSpec& object) : object_(object), model_(load(world_mjcf(object))), data_(mj_makeData(model_)) {
+  for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {
+    const int a = static_cast<int>(arm);
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      const std::string joint = std::string(prefix(arm)) + "joint" + std::to_string(i + 1);
+      const int j = require_id(model_, mjOBJ_JOINT, joint);
+      qpos_[a][i] = model_->jnt_qposadr[j];
+      dof_[a][i] = model_->jnt_dofadr[j];
+      actuator_[a][i] = require_id(model_, mjOBJ_ACTUATOR, std::string(prefix(arm)) + "motor" + std::to_string(i + 1));
+    }
+  }
+  object_qpos_ = model_->jnt_qposadr[require_id(model_, mjOBJ_JOINT, mjcf_names::kObjectBody)];
+  object_body_ = require_id(model_, mjOBJ_BODY, mjcf_names::kObjectBody);
+  tray_body_ = require_id(model_, mjOBJ_BODY, mjcf_names::kTrayBody);
+  blade_site_ = require_id(model_, mjOBJ_SITE, mjcf_names::kBladeSite);
+}
+
+World::~World() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follower, PlanarPosition object,
+                  double object_yaw_rad) {
+  if (!on_plate(object, object_.radius_m)) {
+    throw std::invalid_argument("object position (" + std::to_string(object.x_m) + ", " + std::to_string(object.y_m) +
+                                ") m is off the hot plate: it must lie within ±" +
+                                std::to_string(HotPlate::kHalfSize_m - object_.radius_m - 0.005) + " m of (" +
+                                std::to_string(HotPlate::kCenterX_m) + ", " + std::to_string(HotPlate::kCenterY_m) + ")");
+  }
+  mj_resetData(model_, data_);
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    data_->qpos[qpos_[0][i]] = leader[i];
+    data_->qpos[qpos_[1][i]] = follower[i];
+  }
+  // The twin fingers start where their equality constraint puts them.
+  for (const char* twin : {"leader_finger_b", "follower_finger_b"}) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, twin);
+    const int driver = mj_name2id(model_, mjOBJ_JOINT, twin[0] == 'l' ? "leader_joint8" : "follower_joint8");
+    data_->qpos[model_->jnt_qposadr[j]] = -data_->qpos[model_->jnt_qposadr[driver]];
+  }
+  const double lowest = object_.kind == ObjectKind::hamburger_steak ? 0.004 : (object_.kind == ObjectKind::fried_egg ? 0.002 : 0.0025);
+  double* q = data_->qpos + object_qpos_;
+  q[0] = object.x_m;
+  q[1] = object.y_m;
+  q[2] = HotPlate::kSurfaceZ_m + lowest;
+  q[3] = std::cos(object_yaw_rad / 2);
+  q[4] = 0.0;
+  q[5] = 0.0;
+  q[6] = std::sin(object_yaw_rad / 2);
+  mj_forward(model_, data_);
+}
+
+void World::step(const PerJoint<double>& leader_torque, const PerJoint<double>& follower_torque,
+                 const PerJoint<double>& hand_torque) {
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    data_->ctrl[actuator_[0][i]] = leader_torque[i];
+    data_->ctrl[actuator_[1][i]] = follower_torque[i];
+    data_->qfrc_applied[dof_[0][i]] = hand_torque[i];
+  }
+  mj_step(model_, data_);
+}
+
+double World::time() const { return data_->time; }
+
+PerJoint<double> World::angles(ArmSide arm) const {
+  PerJoint<double> q{};
+  for (std::size_t i = 0; i < kJointCount; ++i) q[i] = data_->qpos[qpos_[static_cast<int>(arm)][i]];
+  return q;
+}
+
+PerJoint<double> World::velocities(ArmSide arm) const {
+  PerJoint<double> v{};
+  for (std::size_t i = 0; i < kJointCount; ++i) v[i] = data_->qvel[dof_[static_cast<int>(arm)][i]];
+  return v;
+}
+
+ObjectPose World::object_pose() const {
+  const double* q = data_->qpos + object_qpos_;
+  return {q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
+}
+
+bool World::object_touches_tray() const {
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const int b1 = model_->geom_bodyid[con.geom1];
+    const int b2 = model_->geom_bodyid[con.geom2];
+    if ((b1 == object_body_ && b2 == tray_body_) || (b2 == object_body_ && b1 == tray_body_)) {
+      if (con.dist <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
+bool World::object_rests_on_tray() const {
+  bool on_tray = false;
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const int b1 = model_->geom_bodyid[con.geom1];
+    const int b2 = model_->geom_bodyid[con.geom2];
+    const int other = b1 == object_body_ ? b2 : (b2 == object_body_ ? b1 : -1);
+    if (other < 0 || con.dist > 0.0) continue;
+    if (other != tray_body_) return false;  // still on the turner, the plate or the table
+    on_tray = true;
+  }
+  const double* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[object_body_]];
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return on_tray && speed < 0.01;
+}
+
+World::Frame World::blade_frame() const {
+  Frame f{};
+  for (int k = 0; k < 3; ++k) f.position[static_cast<std::size_t>(k)] = data_->site_xpos[3 * blade_site_ + k];
+  for (int k = 0; k < 9; ++k) f.rotation[static_cast<std::size_t>(k)] = data_->site_xmat[9 * blade_site_ + k];
+  return f;
+}
+
+}  // namespace turner::sil
