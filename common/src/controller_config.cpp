@@ -76,10 +76,12 @@ std::optional<ConfigError> check_joints(const PerJoint<float>& values, ConfigPar
   return std::nullopt;
 }
 
+// Gravity coefficients may have either sign: it depends on the joints' angle convention (in
+// the servos' convention, θ2 leaning forward is negative and M1 comes out negative).
 std::optional<ConfigError> check_gravity(const crane_x7::GravityCoefficients& m, ConfigParameter parameter) {
   const float values[] = {m.m1, m.m2, m.m3};
   for (std::uint8_t n = 0; n < 3; ++n) {
-    if (const auto problem = check(values[n], Sign::non_negative)) {
+    if (const auto problem = check(values[n], Sign::any)) {
       return ConfigError{parameter, static_cast<std::uint8_t>(n + 1), *problem};
     }
   }

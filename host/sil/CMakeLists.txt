@@ -2,10 +2,14 @@
 add_library(turner_sil STATIC
   src/kinematics.cpp
   src/mjcf.cpp
+  src/operator.cpp
   src/scene.cpp
+  src/servo.cpp
+  src/sil_config.cpp
+  src/task_plan.cpp
   src/world.cpp
 )
 target_include_directories(turner_sil PUBLIC include)
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(turner_sil PUBLIC turner_common turner_mujoco PRIVATE fmt::fmt Eigen3::Eigen)
+target_link_libraries(turner_sil PUBLIC turner_common turner_hal turner_firmware turner_mujoco PRIVATE fmt::fmt Eigen3::Eigen)
 turner_host_code(turner_sil)

@@ -179,12 +179,11 @@ std::string object_geoms(const ObjectSpec& o) {
 }  // namespace
 
 std::string world_mjcf(const ObjectSpec& object) {
-  const double plate_half = HotPlate::kHalfSize_m;
   const double rim = HotPlate::kRimHeight_m;
   return fmt::format(
       R"(<mujoco model="turner_sil">
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81" impratio="10" cone="elliptic" noslip_iterations="2">
+  <option timestep="0.001" gravity="0 0 -9.81" impratio="10" cone="pyramidal">
     <flag multiccd="enable"/>
   </option>
   <visual>
@@ -199,11 +198,11 @@ std::string world_mjcf(const ObjectSpec& object) {
     <light pos="0.3 -0.1 1.2" dir="0 0 -1" diffuse="0.35 0.35 0.35" specular="0 0 0" castshadow="false"/>
     <geom name="table" type="plane" size="1.5 1.5 0.01" rgba="0.42 0.45 0.5 1" contype="1" conaffinity="2"/>
     <body name="hot_plate" pos="{px} {py} 0">
-      <geom name="plate_surface" type="box" size="{ph} {ph} {pz2}" pos="0 0 {pz2}" rgba="0.12 0.12 0.13 1" friction="{mup} 0.005 0.0001" contype="1" conaffinity="2"/>
-      <geom type="box" size="0.004 {phr} {rh}" pos="{phr} 0 {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
-      <geom type="box" size="0.004 {phr} {rh}" pos="-{phr} 0 {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
-      <geom type="box" size="{phr} 0.004 {rh}" pos="0 {phr} {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
-      <geom type="box" size="{phr} 0.004 {rh}" pos="0 -{phr} {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
+      <geom name="plate_surface" type="box" size="{phx} {phy} {pz2}" pos="0 0 {pz2}" rgba="0.12 0.12 0.13 1" friction="{mup} 0.005 0.0001" contype="1" conaffinity="2"/>
+      <geom type="box" size="0.004 {phyr} {rh}" pos="{phxr} 0 {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
+      <geom type="box" size="0.004 {phyr} {rh}" pos="-{phxr} 0 {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
+      <geom type="box" size="{phxr} 0.004 {rh}" pos="0 {phyr} {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
+      <geom type="box" size="{phxr} 0.004 {rh}" pos="0 -{phyr} {rz}" rgba="0.2 0.2 0.21 1" contype="1" conaffinity="2"/>
     </body>
     <body name="tray" pos="{tx} {ty} 0">
       <geom name="tray_surface" type="box" size="{thx} {thy} {tz2}" pos="0 0 {tz2}" rgba="0.78 0.80 0.84 1" friction="0.8 0.005 0.0001" contype="1" conaffinity="2"/>
@@ -212,7 +211,7 @@ std::string world_mjcf(const ObjectSpec& object) {
       <geom type="box" size="{thx} 0.003 {tlh}" pos="0 {thy} {tlz}" rgba="0.7 0.72 0.76 1" contype="1" conaffinity="2"/>
       <geom type="box" size="{thx} 0.003 {tlh}" pos="0 -{thy} {tlz}" rgba="0.7 0.72 0.76 1" contype="1" conaffinity="2"/>
     </body>
-    <camera name="plate_camera" pos="{px} {py} {pcz}" xyaxes="0 -1 0 1 0 0" fovy="32"/>
+    <camera name="plate_camera" pos="{gx} {gy} {pcz}" xyaxes="0 -1 0 1 0 0" fovy="32"/>
     <camera name="tray_camera" pos="{tx} {ty} {tcz}" xyaxes="0 -1 0 1 0 0" fovy="32"/>
     <body name="object" pos="{px} {py} 0.2">
       <freejoint name="object"/>
@@ -230,9 +229,10 @@ std::string world_mjcf(const ObjectSpec& object) {
   </actuator>
 </mujoco>
 )",
-      fmt::arg("px", HotPlate::kCenterX_m), fmt::arg("py", HotPlate::kCenterY_m), fmt::arg("ph", plate_half),
-      fmt::arg("pcz", HotPlate::kSurfaceZ_m + 0.55), fmt::arg("tcz", Tray::kSurfaceZ_m + 0.50),
-      fmt::arg("pz2", HotPlate::kSurfaceZ_m / 2), fmt::arg("phr", plate_half + 0.004), fmt::arg("rh", (HotPlate::kSurfaceZ_m + rim) / 2),
+      fmt::arg("px", HotPlate::kCenterX_m), fmt::arg("py", HotPlate::kCenterY_m), fmt::arg("phx", HotPlate::kHalfX_m), fmt::arg("phy", HotPlate::kHalfY_m),
+      fmt::arg("phxr", HotPlate::kHalfX_m + 0.004), fmt::arg("phyr", HotPlate::kHalfY_m + 0.004),
+      fmt::arg("pcz", HotPlate::kSurfaceZ_m + 0.55), fmt::arg("gx", kGridCenterX_m), fmt::arg("gy", kGridCenterY_m), fmt::arg("tcz", Tray::kSurfaceZ_m + 0.50),
+      fmt::arg("pz2", HotPlate::kSurfaceZ_m / 2), fmt::arg("rh", (HotPlate::kSurfaceZ_m + rim) / 2),
       fmt::arg("rz", (HotPlate::kSurfaceZ_m + rim) / 2), fmt::arg("mup", object.friction),
       fmt::arg("tx", Tray::kCenterX_m), fmt::arg("ty", Tray::kCenterY_m), fmt::arg("thx", Tray::kHalfX_m),
       fmt::arg("thy", Tray::kHalfY_m), fmt::arg("tz2", Tray::kSurfaceZ_m / 2),

@@ -21,7 +21,7 @@ PlanarPosition grid_position(GridPosition p) {
     case GridPosition::right: left = -1; break;
     case GridPosition::upper: up = 1; break;
   }
-  return {HotPlate::kCenterX_m + up * kGridSpacing_m, HotPlate::kCenterY_m + left * kGridSpacing_m};
+  return {kGridCenterX_m + up * kGridSpacing_m, kGridCenterY_m + left * kGridSpacing_m};
 }
 
 std::string_view position_name(GridPosition p) {
@@ -47,8 +47,8 @@ std::optional<GridPosition> parse_position(std::string_view name) {
 }
 
 bool on_plate(PlanarPosition p, double radius_m, double margin_m) {
-  const double reach = HotPlate::kHalfSize_m - radius_m - margin_m;
-  return std::abs(p.x_m - HotPlate::kCenterX_m) <= reach && std::abs(p.y_m - HotPlate::kCenterY_m) <= reach;
+  return std::abs(p.x_m - HotPlate::kCenterX_m) <= HotPlate::kHalfX_m - radius_m - margin_m &&
+         std::abs(p.y_m - HotPlate::kCenterY_m) <= HotPlate::kHalfY_m - radius_m - margin_m;
 }
 
 ObjectSpec object_spec(ObjectKind kind, double mass_kg) {

@@ -66,8 +66,9 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
                   double object_yaw_rad) {
   if (!on_plate(object, object_.radius_m)) {
     throw std::invalid_argument("object position (" + std::to_string(object.x_m) + ", " + std::to_string(object.y_m) +
-                                ") m is off the hot plate: it must lie within ±" +
-                                std::to_string(HotPlate::kHalfSize_m - object_.radius_m - 0.005) + " m of (" +
+                                ") m is off the hot plate: its centre must lie within ±" +
+                                std::to_string(HotPlate::kHalfX_m - object_.radius_m - 0.005) + " m in x and ±" +
+                                std::to_string(HotPlate::kHalfY_m - object_.radius_m - 0.005) + " m in y of (" +
                                 std::to_string(HotPlate::kCenterX_m) + ", " + std::to_string(HotPlate::kCenterY_m) + ")");
   }
   mj_resetData(model_, data_);

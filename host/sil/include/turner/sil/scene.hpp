@@ -11,11 +11,13 @@
 
 namespace turner::sil {
 
-// The hot plate: a square griddle with a rim.
+// The hot plate: a rectangular griddle with a rim, long enough toward the robot for the
+// turner to start behind an object in the nearest row.
 struct HotPlate {
-  static constexpr double kCenterX_m = 0.50;
+  static constexpr double kCenterX_m = 0.45;
   static constexpr double kCenterY_m = 0.0;
-  static constexpr double kHalfSize_m = 0.14;
+  static constexpr double kHalfX_m = 0.19;
+  static constexpr double kHalfY_m = 0.15;
   static constexpr double kSurfaceZ_m = 0.080;
   static constexpr double kRimHeight_m = 0.010;
 };
@@ -42,6 +44,8 @@ inline constexpr std::array<GridPosition, 4> kDemonstratedPositions = {
     GridPosition::lower_left, GridPosition::upper_left, GridPosition::lower_right, GridPosition::upper_right};
 
 inline constexpr double kGridSpacing_m = 0.05;
+inline constexpr double kGridCenterX_m = 0.50;
+inline constexpr double kGridCenterY_m = 0.0;
 
 struct PlanarPosition {
   double x_m;

@@ -1,0 +1,57 @@
+// The simulated human at the leader arm. From the task plan it works out, as a skilled
+// operator does, the joint motion that puts the follower's turner where the plan says (the
+// follower copies the leader under bilateral control), tilting the turner against the
+// object's inertia while it carries it: the blade leans so that gravity and the inertial
+// force together press the object onto it instead of sliding it off. It then drives the
+// leader with its arm's impedance along that motion, and feels what the follower touches.
+#pragma once
+
+#include <vector>
+
+#include "turner/robot/joints.hpp"
+#include "turner/sil/kinematics.hpp"
+#include "turner/sil/task_plan.hpp"
+
+namespace turner::sil {
+
+class JointTrajectory {
+ public:
+  JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q);
+
+  struct Sample {
+    PerJoint<double> q, qd, qdd;
+  };
+  [[nodiscard]] Sample at(double t_s) const;
+  [[nodiscard]] double duration_s() const { return period_ * static_cast<double>(q_.size() - 1); }
+  [[nodiscard]] const PerJoint<double>& start() const { return q_.front(); }
+
+ private:
+  double period_;
+  std::vector<PerJoint<double>> q_, qd_, qdd_;
+};
+
+// Joint angles θ3 and θ8 are held: θ3 at 0 (as the controller holds it), θ8 closed on the
+// handle. tilt_gain scales the inertial tilt (1: exact compensation, 0: none).
+inline constexpr double kGripperClosed_rad = 0.3;
+
+// Throws std::runtime_error naming the time when the plan leaves the arm's reach.
+JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain);
+
+struct HandImpedance {
+  double natural_frequency_rad_s = 12.0;
+  double damping_ratio = 0.8;
+};
+
+class Operator {
+ public:
+  Operator(JointTrajectory motion, const HandImpedance& hand);
+  // The hand's torques on the leader's joints at time t, given how the leader moves.
+  [[nodiscard]] PerJoint<double> torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) const;
+  [[nodiscard]] const JointTrajectory& motion() const { return motion_; }
+
+ private:
+  JointTrajectory motion_;
+  PerJoint<double> stiffness_{}, damping_{}, inertia_{};
+};
+
+}  // namespace turner::sil

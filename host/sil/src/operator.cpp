@@ -1,0 +1,119 @@
+#include "turner/sil/operator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "turner/robot/crane_x7.hpp"
+
+namespace turner::sil {
+namespace {
+
+constexpr double kPlanPeriod_s = 0.01;
+constexpr double kGravity = 9.81;
+
+// Horizontal acceleration of the planned blade path, by central differences.
+std::array<double, 2> acceleration(const TaskPlan& plan, double t) {
+  constexpr double h = 0.01;
+  const BladeWaypoint a = plan.at(t - h);
+  const BladeWaypoint b = plan.at(t);
+  const BladeWaypoint c = plan.at(t + h);
+  return {(a.x_m - 2 * b.x_m + c.x_m) / (h * h), (a.y_m - 2 * b.y_m + c.y_m) / (h * h)};
+}
+
+}  // namespace
+
+JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q)
+    : period_(sample_period_s), q_(std::move(q)), qd_(q_.size()), qdd_(q_.size()) {
+  const std::size_t n = q_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1;
+    const std::size_t b = k + 1 == n ? n - 1 : k + 1;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      qd_[k][i] = (q_[b][i] - q_[a][i]) / (period_ * static_cast<double>(b - a));
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1;
+    const std::size_t b = k + 1 == n ? n - 1 : k + 1;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      qdd_[k][i] = (qd_[b][i] - qd_[a][i]) / (period_ * static_cast<double>(b - a));
+    }
+  }
+}
+
+JointTrajectory::Sample JointTrajectory::at(double t_s) const {
+  const double x = std::clamp(t_s / period_, 0.0, static_cast<double>(q_.size() - 1));
+  const auto k = static_cast<std::size_t>(std::floor(x));
+  const std::size_t k1 = std::min(k + 1, q_.size() - 1);
+  const double f = x - static_cast<double>(k);
+  Sample s{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    s.q[i] = q_[k][i] + f * (q_[k1][i] - q_[k][i]);
+    s.qd[i] = qd_[k][i] + f * (qd_[k1][i] - qd_[k][i]);
+    s.qdd[i] = qdd_[k][i] + f * (qdd_[k1][i] - qdd_[k][i]);
+  }
+  if (t_s >= duration_s()) {
+    s.qd = {};
+    s.qdd = {};
+  }
+  return s;
+}
+
+JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain) {
+  // The arm's in-plane posture family (θ5 = θ7 = 0 when the blade points away from the base):
+  // the warm start that keeps the wrist out of its flipped solutions.
+  PerJoint<double> seed{0.0, -0.2, 0.0, -2.1, 0.0, 0.35, 0.0, kGripperClosed_rad};
+  std::vector<PerJoint<double>> q;
+  const auto samples = static_cast<std::size_t>(std::ceil(plan.duration_s() / kPlanPeriod_s)) + 1;
+  q.reserve(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * kPlanPeriod_s;
+    BladeWaypoint w = plan.at(t);
+    const TaskPhase phase = plan.phase(t);
+    if (phase == TaskPhase::lift || phase == TaskPhase::transport || phase == TaskPhase::put) {
+      // Lean the blade so that its normal lies along gravity minus the acceleration.
+      const auto a = acceleration(plan, t);
+      const double along = a[0] * std::cos(w.yaw_rad) + a[1] * std::sin(w.yaw_rad);
+      const double across = -a[0] * std::sin(w.yaw_rad) + a[1] * std::cos(w.yaw_rad);
+      w.pitch_rad -= tilt_gain * std::atan(along / kGravity);
+      w.roll_rad -= tilt_gain * std::atan(across / kGravity);
+    }
+    const BladePose target = blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, w.pitch_rad, w.roll_rad);
+    const auto solved = kinematics.inverse(target, seed);
+    if (!solved) {
+      throw std::runtime_error("the task plan leaves the follower's reach at t = " + std::to_string(t) + " s (" +
+                               phase_name(phase) + " phase)");
+    }
+    seed = *solved;
+    seed[joint(3)] = 0.0;
+    seed[joint(8)] = kGripperClosed_rad;
+    q.push_back(seed);
+  }
+  return JointTrajectory(kPlanPeriod_s, std::move(q));
+}
+
+Operator::Operator(JointTrajectory motion, const HandImpedance& hand) : motion_(std::move(motion)) {
+  // Under four-channel control the operator moves leader and follower together: the pair
+  // responds to the hand like an inertia of about 2·J/K_f per joint (the common mode of
+  // eqs. 3–4), which is what a practised hand has learned to push.
+  const double w = hand.natural_frequency_rad_s;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const double m = 2.0 * crane_x7::kJ[i] / crane_x7::kKf[i];
+    inertia_[i] = m;
+    stiffness_[i] = m * w * w;
+    damping_[i] = 2.0 * hand.damping_ratio * m * w;
+  }
+}
+
+PerJoint<double> Operator::torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) const {
+  const JointTrajectory::Sample ref = motion_.at(t_s);
+  PerJoint<double> tau{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    tau[i] = stiffness_[i] * (ref.q[i] - q[i]) + damping_[i] * (ref.qd[i] - qd[i]) + inertia_[i] * ref.qdd[i];
+  }
+  return tau;
+}
+
+}  // namespace turner::sil

@@ -1,0 +1,61 @@
+#include "turner/sil/sil_config.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+
+#include "turner/sil/mjcf.hpp"
+
+namespace turner::sil {
+
+GravityFit identify_gravity(const World& world, ArmSide arm) {
+  const mjModel* m = world.model();
+  mjData* d = mj_makeData(m);
+  const std::string prefix = arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
+  auto dof = [&](int n) { return m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())]; };
+  auto qadr = [&](int n) { return m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())]; };
+  // Poses over the working range of θ2 and θ4, the wrist in its working posture; at rest the
+  // bias force is the gravity load m(θ) of eqs. (10) and (12).
+  std::vector<std::array<double, 3>> rows2, rows4;  // features…, load
+  for (double t2 = -0.8; t2 <= 0.61; t2 += 0.1) {
+    for (double t4 = -2.7; t4 <= -0.49; t4 += 0.1) {
+      mj_resetData(m, d);
+      d->qpos[qadr(2)] = t2;
+      d->qpos[qadr(4)] = t4;
+      d->qpos[qadr(6)] = 0.4;
+      mj_forward(m, d);
+      rows2.push_back({std::sin(t2), -std::sin(t2 + t4), d->qfrc_bias[dof(2)]});
+      rows4.push_back({-std::sin(t2 + t4), 0.0, d->qfrc_bias[dof(4)]});
+    }
+  }
+  mj_deleteData(d);
+  const auto n = static_cast<Eigen::Index>(rows2.size());
+  Eigen::MatrixXd a2(n, 2);
+  Eigen::VectorXd b2(n);
+  Eigen::VectorXd a4(n);
+  Eigen::VectorXd b4(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto& r2 = rows2[static_cast<std::size_t>(k)];
+    const auto& r4 = rows4[static_cast<std::size_t>(k)];
+    a2(k, 0) = r2[0];
+    a2(k, 1) = r2[1];
+    b2(k) = r2[2];
+    a4(k) = r4[0];
+    b4(k) = r4[2];
+  }
+  const Eigen::Vector2d m12 = a2.colPivHouseholderQr().solve(b2);
+  const double m3 = a4.dot(b4) / a4.dot(a4);
+  const double residual = std::sqrt(((a2 * m12 - b2).squaredNorm() + (a4 * m3 - b4).squaredNorm()) / (2.0 * static_cast<double>(n)));
+  return {{static_cast<float>(m12(0)), static_cast<float>(m12(1)), static_cast<float>(m3)}, residual};
+}
+
+control::ControllerConfig sil_controller_config(const World& world) {
+  control::ControllerConfig c = control::paper_config();
+  c.leader.gravity = identify_gravity(world, ArmSide::leader).coefficients;
+  c.follower.gravity = identify_gravity(world, ArmSide::follower).coefficients;
+  return c;
+}
+
+}  // namespace turner::sil

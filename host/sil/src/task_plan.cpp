@@ -1,0 +1,145 @@
+#include "turner/sil/task_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "turner/sil/mjcf.hpp"
+
+namespace turner::sil {
+namespace {
+
+// Minimum-jerk progress, 10s³ − 15s⁴ + 6s⁵.
+double min_jerk(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+
+double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+// Height of the blade centre when its bottom rests on a surface at z, pressed `press` into it
+// (the operator's hand pushes a little; the contact stops the blade).
+double resting(double surface_z, double press) { return surface_z + Turner::kBladeThickness_m / 2 - press; }
+
+}  // namespace
+
+const char* phase_name(TaskPhase p) {
+  switch (p) {
+    case TaskPhase::reach: return "reach";
+    case TaskPhase::slide: return "slide";
+    case TaskPhase::lift: return "lift";
+    case TaskPhase::transport: return "transport";
+    case TaskPhase::put: return "put";
+    case TaskPhase::retreat: return "retreat";
+    case TaskPhase::done: return "done";
+  }
+  return "unknown";
+}
+
+BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.08, 0.0, HotPlate::kSurfaceZ_m + 0.12, 0.0, 0.0, 0.0}; }
+
+TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time_s_(style.put_time_s) {
+  if (!on_plate(object, 0.045)) {
+    throw std::invalid_argument("object at (" + std::to_string(object.x_m) + ", " + std::to_string(object.y_m) +
+                                ") m is off the hot plate");
+  }
+  if (!(style.put_time_s >= kMinPutTime_s && style.put_time_s <= kMaxPutTime_s)) {
+    throw std::invalid_argument("completion time " + std::to_string(style.put_time_s) + " s is outside what the plan supports (" +
+                                std::to_string(kMinPutTime_s) + " to " + std::to_string(kMaxPutTime_s) + " s)");
+  }
+  const double T = style.put_time_s;
+  const double* j = style.phase_jitter;
+  // Shares of the time to the put; the jitter moves the boundaries, not the total.
+  const double reach = 0.24 * (1 + j[0]);
+  const double slide = 0.20 * (1 + j[1]);
+  const double lift = 0.12 * (1 + j[2]);
+  const double transport = 0.32 * (1 + j[3]);
+  const double descend = 0.12 * (1 + j[4]);
+  const double scale = T / (reach + slide + lift + transport + descend);
+
+  const double px = object.x_m + style.placement_dx_m;
+  const double py = object.y_m + style.placement_dy_m;
+  const double plate = HotPlate::kSurfaceZ_m;
+  const double half_blade = Turner::kBladeLength_m / 2;
+  const double behind = px - 0.045 - half_blade - 0.01;  // blade centre with its tip 1 cm behind the object
+  const BladeWaypoint approach{behind, py, resting(plate, 0.002), 0.0, -0.03, 0.0};
+  const BladeWaypoint hover{behind, py, plate + 0.025, 0.0, -0.03, 0.0};
+  // The slide pushes the object ahead to the far rim, where the rim holds it and the blade
+  // wedges under it: the slide ends with the tip at the rim, wherever the object started.
+  const double rim_x = HotPlate::kCenterX_m + HotPlate::kHalfX_m;
+  const BladeWaypoint under{rim_x - 0.003 - half_blade, py, resting(plate, 0.002), 0.0, -0.03, 0.0};
+  const BladeWaypoint lifted{under.x_m - 0.03, py, plate + style.lift_height_m, 0.0, style.lift_pitch_rad, 0.0};
+
+  // Over the tray the blade points away from the base, its tip just past the tray's centre so
+  // that what slides off the tip lands in the middle.
+  const double azimuth = std::atan2(Tray::kCenterY_m, Tray::kCenterX_m);
+  const double ux = std::cos(azimuth);
+  const double uy = std::sin(azimuth);
+  const double tray_z = Tray::kSurfaceZ_m;
+  const double over = -0.02;  // blade centre before the tray centre, along the blade
+  const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, tray_z + 0.07, azimuth,
+                                 0.15, 0.0};
+  constexpr double kPutPitch = -0.30;
+  // Blade centre height at which the tip (half a blade ahead, pitched down) meets the tray.
+  const double tip_drop = half_blade * std::sin(-kPutPitch);
+  const BladeWaypoint touch{above_tray.x_m, above_tray.y_m, tray_z + tip_drop + 0.0005 - 0.004, azimuth, kPutPitch, 0.0};
+  const BladeWaypoint pulled{touch.x_m - 0.09 * ux, touch.y_m - 0.09 * uy, tray_z + 0.035, azimuth, -0.05, 0.0};
+  const BladeWaypoint away{pulled.x_m, pulled.y_m, tray_z + 0.12, azimuth, 0.0, 0.0};
+
+  segments_.push_back({0.0, 0.0, home(), home(), false, TaskPhase::reach});
+  add(0.7 * reach * scale, hover, TaskPhase::reach);
+  add(0.3 * reach * scale, approach, TaskPhase::reach);
+  add(slide * scale, under, TaskPhase::slide);
+  add(lift * scale, lifted, TaskPhase::lift);
+  add(transport * scale, above_tray, TaskPhase::transport, true);
+  add(descend * scale, touch, TaskPhase::put);
+  add(0.25, touch, TaskPhase::put);  // press: the θ2 reaction torque rises past its threshold
+  add(0.6, pulled, TaskPhase::retreat);
+  add(0.6, away, TaskPhase::retreat);
+}
+
+void TaskPlan::add(double duration_s, const BladeWaypoint& to, TaskPhase phase, bool around_base) {
+  const Segment& last = segments_.back();
+  segments_.push_back({last.end_s, last.end_s + duration_s, last.to, to, around_base, phase});
+}
+
+BladeWaypoint TaskPlan::at(double t_s) const {
+  const Segment* seg = &segments_.back();
+  for (const Segment& s : segments_) {
+    if (t_s < s.end_s) {
+      seg = &s;
+      break;
+    }
+  }
+  const double length = seg->end_s - seg->start_s;
+  const double s = length > 0.0 ? min_jerk((t_s - seg->start_s) / length) : 1.0;
+  BladeWaypoint w{};
+  if (seg->around_base) {
+    const double r0 = std::hypot(seg->from.x_m, seg->from.y_m);
+    const double r1 = std::hypot(seg->to.x_m, seg->to.y_m);
+    const double a0 = std::atan2(seg->from.y_m, seg->from.x_m);
+    const double a1 = std::atan2(seg->to.y_m, seg->to.x_m);
+    const double r = lerp(r0, r1, s);
+    const double a = lerp(a0, a1, s);
+    w.x_m = r * std::cos(a);
+    w.y_m = r * std::sin(a);
+  } else {
+    w.x_m = lerp(seg->from.x_m, seg->to.x_m, s);
+    w.y_m = lerp(seg->from.y_m, seg->to.y_m, s);
+  }
+  w.z_m = lerp(seg->from.z_m, seg->to.z_m, s);
+  w.yaw_rad = lerp(seg->from.yaw_rad, seg->to.yaw_rad, s);
+  w.pitch_rad = lerp(seg->from.pitch_rad, seg->to.pitch_rad, s);
+  w.roll_rad = lerp(seg->from.roll_rad, seg->to.roll_rad, s);
+  return w;
+}
+
+TaskPhase TaskPlan::phase(double t_s) const {
+  for (const Segment& s : segments_) {
+    if (t_s < s.end_s) return s.phase;
+  }
+  return TaskPhase::done;
+}
+
+}  // namespace turner::sil
