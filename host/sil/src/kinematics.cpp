@@ -98,13 +98,15 @@ std::optional<PerJoint<double>> BladeKinematics::inverse(const BladePose& target
       jacobian.block<3, 1>(0, static_cast<int>(c)) = jp.col(dof);
       jacobian.block<3, 1>(3, static_cast<int>(c)) = jr.col(dof);
     }
-    // Damped least squares: well-behaved near singular postures.
+    // Damped least squares, the damping weighted toward θ5 and θ7: near θ6 = 0 their axes
+    // align (the wrist singularity) and an unweighted solver spins them against each other,
+    // flipping the wrist between solution families from one sample of a path to the next.
     constexpr double kDamping = 0.02;
+    Eigen::Matrix<double, 6, 1> weights;
+    weights << 1.0, 1.0, 1.0, 8.0, 1.0, 8.0;
+    const Eigen::Matrix<double, 6, 6> damping = (kDamping * weights).cwiseAbs2().asDiagonal();
     Eigen::Matrix<double, 6, 1> step =
-        jacobian.transpose() *
-        (jacobian * jacobian.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity())
-            .ldlt()
-            .solve(error);
+        (jacobian.transpose() * jacobian + damping).ldlt().solve(jacobian.transpose() * error);
     // Far from the target the linearisation is poor: limit each step to 0.2 rad per joint.
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > 0.2) step *= 0.2 / largest;

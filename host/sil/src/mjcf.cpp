@@ -49,14 +49,17 @@ std::string turner_geoms() {
   const double phi = -std::numbers::pi / 2 + Turner::kCrank_rad;
   const double half_length = Turner::kBladeLength_m / 2;
   return fmt::format(
-      R"(<geom name="follower_handle" type="capsule" size="0.006" fromto="0 0 {hs} 0 0 {he}" mass="{mh}" rgba="0.25 0.2 0.15 1" contype="0" conaffinity="0"/>
+      R"(<body name="follower_turner" quat="{mw} 0 {my} 0">
+          <geom name="follower_handle" type="capsule" size="0.006" fromto="0 0 {hs} 0 0 {he}" mass="{mh}" rgba="0.25 0.2 0.15 1" contype="0" conaffinity="0"/>
           <body name="follower_turner_blade" pos="0 0 {he}" quat="{qw} 0 {qy} 0">
             <geom name="follower_blade_plate" type="box" size="{hl} {hw} {ht}" pos="{hl} 0 0" mass="{mb}" friction="{mu} 0.005 0.0001" rgba="0.75 0.75 0.78 1" contype="4" conaffinity="1"/>
             <geom name="follower_blade_heel" type="box" size="0.003 {hw} 0.005" pos="0.003 0 0.0055" mass="0" friction="{mu} 0.005 0.0001" rgba="0.7 0.7 0.72 1" contype="4" conaffinity="1"/>
             <site name="follower_blade" pos="{hl} 0 0" size="0.004"/>
           </body>
+          </body>
 )",
       fmt::arg("hs", Turner::kHandleStart_m), fmt::arg("he", handle_end), fmt::arg("mh", Turner::kMass_kg * 0.5),
+      fmt::arg("mw", std::cos(Turner::kMount_rad / 2)), fmt::arg("my", std::sin(Turner::kMount_rad / 2)),
       fmt::arg("qw", std::cos(phi / 2)), fmt::arg("qy", std::sin(phi / 2)), fmt::arg("hl", half_length),
       fmt::arg("hw", Turner::kBladeHalfWidth_m), fmt::arg("ht", Turner::kBladeThickness_m / 2),
       fmt::arg("mb", Turner::kMass_kg * 0.5), fmt::arg("mu", Turner::kFriction));

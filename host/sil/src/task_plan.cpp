@@ -69,7 +69,7 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   // wedges under it: the slide ends with the tip at the rim, wherever the object started.
   const double rim_x = HotPlate::kCenterX_m + HotPlate::kHalfX_m;
   const BladeWaypoint under{rim_x - 0.003 - half_blade, py, resting(plate, 0.002), 0.0, -0.03, 0.0};
-  const BladeWaypoint lifted{under.x_m - 0.03, py, plate + style.lift_height_m, 0.0, style.lift_pitch_rad, 0.0};
+  const BladeWaypoint lifted{under.x_m - 0.07, py, plate + style.lift_height_m, 0.0, style.lift_pitch_rad, 0.0};
 
   // Over the tray the blade points away from the base, its tip just past the tray's centre so
   // that what slides off the tip lands in the middle.
