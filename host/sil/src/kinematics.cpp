@@ -53,12 +53,32 @@ BladeKinematics::BladeKinematics(const mjModel_* model) : model_(model), data_(m
     dof_[i] = model->jnt_dofadr[j];
     lower_[i] = model->jnt_range[2 * j];
     upper_[i] = model->jnt_range[2 * j + 1];
+    const std::string leader = std::string(mjcf_names::kLeaderPrefix) + "joint" + std::to_string(i + 1);
+    const int l = mj_name2id(model, mjOBJ_JOINT, leader.c_str());
+    if (l < 0) throw std::runtime_error("SIL model has no " + leader);
+    leader_qpos_[i] = model->jnt_qposadr[l];
+    leader_dof_[i] = model->jnt_dofadr[l];
   }
   site_ = mj_name2id(model, mjOBJ_SITE, mjcf_names::kBladeSite);
   if (site_ < 0) throw std::runtime_error("SIL model has no blade site");
 }
 
 BladeKinematics::~BladeKinematics() { mj_deleteData(data_); }
+
+PerJoint<double> BladeKinematics::pair_inertia(const PerJoint<double>& q) const {
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    data_->qpos[qpos_[i]] = q[i];
+    data_->qpos[leader_qpos_[i]] = q[i];
+  }
+  mj_kinematics(model_, data_);
+  mj_comPos(model_, data_);
+  mj_crb(model_, data_);
+  PerJoint<double> m{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    m[i] = data_->qM[model_->dof_Madr[dof_[i]]] + data_->qM[model_->dof_Madr[leader_dof_[i]]];
+  }
+  return m;
+}
 
 BladePose BladeKinematics::forward(const PerJoint<double>& q) const {
   for (std::size_t i = 0; i < kJointCount; ++i) data_->qpos[qpos_[i]] = q[i];

@@ -24,8 +24,9 @@ std::array<double, 2> acceleration(const TaskPlan& plan, double t) {
 
 }  // namespace
 
-JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q)
-    : period_(sample_period_s), q_(std::move(q)), qd_(q_.size()), qdd_(q_.size()) {
+JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q,
+                                 std::vector<PerJoint<double>> inertia)
+    : period_(sample_period_s), q_(std::move(q)), qd_(q_.size()), qdd_(q_.size()), inertia_(std::move(inertia)) {
   const std::size_t n = q_.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = k == 0 ? 0 : k - 1;
@@ -53,6 +54,7 @@ JointTrajectory::Sample JointTrajectory::at(double t_s) const {
     s.q[i] = q_[k][i] + f * (q_[k1][i] - q_[k][i]);
     s.qd[i] = qd_[k][i] + f * (qd_[k1][i] - qd_[k][i]);
     s.qdd[i] = qdd_[k][i] + f * (qdd_[k1][i] - qdd_[k][i]);
+    s.inertia[i] = inertia_[k][i] + f * (inertia_[k1][i] - inertia_[k][i]);
   }
   if (t_s >= duration_s()) {
     s.qd = {};
@@ -66,6 +68,7 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
   // the warm start that keeps the wrist out of its flipped solutions.
   PerJoint<double> seed{0.0, -0.2, 0.0, -2.1, 0.0, 0.35, 0.0, kGripperClosed_rad};
   std::vector<PerJoint<double>> q;
+  std::vector<PerJoint<double>> inertia;
   const auto samples = static_cast<std::size_t>(std::ceil(plan.duration_s() / kPlanPeriod_s)) + 1;
   q.reserve(samples);
   for (std::size_t k = 0; k < samples; ++k) {
@@ -73,45 +76,50 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
     BladeWaypoint w = plan.at(t);
     const TaskPhase phase = plan.phase(t);
     if (phase == TaskPhase::lift || phase == TaskPhase::transport || phase == TaskPhase::put) {
-      // Lean the blade so that its normal lies along gravity minus the acceleration.
+      // Lean the blade so that its normal lies along gravity minus the acceleration. Along the
+      // blade only against inertia toward the tip: toward the heel, the heel holds the object.
       const auto a = acceleration(plan, t);
       const double along = a[0] * std::cos(w.yaw_rad) + a[1] * std::sin(w.yaw_rad);
       const double across = -a[0] * std::sin(w.yaw_rad) + a[1] * std::cos(w.yaw_rad);
-      w.pitch_rad -= tilt_gain * std::atan(along / kGravity);
+      w.pitch_rad += tilt_gain * std::atan(std::max(-along, 0.0) / kGravity);
       w.roll_rad -= tilt_gain * std::atan(across / kGravity);
     }
     const BladePose target = blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, w.pitch_rad, w.roll_rad);
     const auto solved = kinematics.inverse(target, seed);
     if (!solved) {
       throw std::runtime_error("the task plan leaves the follower's reach at t = " + std::to_string(t) + " s (" +
-                               phase_name(phase) + " phase)");
+                               phase_name(phase) + " phase, blade at " + std::to_string(w.x_m) + ", " +
+                               std::to_string(w.y_m) + ", " + std::to_string(w.z_m) + " m, yaw " +
+                               std::to_string(w.yaw_rad) + ", pitch " + std::to_string(w.pitch_rad) + ", roll " +
+                               std::to_string(w.roll_rad) + " rad)");
     }
     seed = *solved;
     seed[joint(3)] = 0.0;
     seed[joint(8)] = kGripperClosed_rad;
     q.push_back(seed);
+    inertia.push_back(kinematics.pair_inertia(seed));
   }
-  return JointTrajectory(kPlanPeriod_s, std::move(q));
+  return JointTrajectory(kPlanPeriod_s, std::move(q), std::move(inertia));
 }
 
-Operator::Operator(JointTrajectory motion, const HandImpedance& hand) : motion_(std::move(motion)) {
-  // Under four-channel control the operator moves leader and follower together: the pair
-  // responds to the hand like an inertia of about 2·J/K_f per joint (the common mode of
-  // eqs. 3–4), which is what a practised hand has learned to push.
-  const double w = hand.natural_frequency_rad_s;
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    const double m = 2.0 * crane_x7::kJ[i] / crane_x7::kKf[i];
-    inertia_[i] = m;
-    stiffness_[i] = m * w * w;
-    damping_[i] = 2.0 * hand.damping_ratio * m * w;
-  }
-}
+Operator::Operator(JointTrajectory motion, const HandImpedance& hand) : motion_(std::move(motion)), hand_(hand) {}
 
-PerJoint<double> Operator::torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) const {
+PerJoint<double> Operator::torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) {
   const JointTrajectory::Sample ref = motion_.at(t_s);
+  const double dt = std::max(0.0, t_s - last_t_s_);
+  last_t_s_ = t_s;
+  const double w = hand_.natural_frequency_rad_s;
   PerJoint<double> tau{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    tau[i] = stiffness_[i] * (ref.q[i] - q[i]) + damping_[i] * (ref.qd[i] - qd[i]) + inertia_[i] * ref.qdd[i];
+    // What the hand pushes against under four-channel control: the pair's common mode obeys
+    // 2J·θ̈ = K_f·(τ_hand − τ_res), and the observers count the arms' inertia beyond the
+    // nominal J as reaction force, so the hand feels 2J/K_f + (M_leader + M_follower − 2J).
+    const double J = crane_x7::kJ[i];
+    const double m = 2.0 * J / crane_x7::kKf[i] + ref.inertia[i] - 2.0 * J;
+    const double error = ref.q[i] - q[i];
+    integral_[i] += error * dt;
+    tau[i] = m * (w * w * (error + integral_[i] / hand_.correction_time_s) +
+                  2.0 * hand_.damping_ratio * w * (ref.qd[i] - qd[i]) + ref.qdd[i]);
   }
   return tau;
 }

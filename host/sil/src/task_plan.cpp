@@ -1,6 +1,7 @@
 #include "turner/sil/task_plan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,7 +38,7 @@ const char* phase_name(TaskPhase p) {
   return "unknown";
 }
 
-BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.08, 0.0, HotPlate::kSurfaceZ_m + 0.12, 0.0, 0.0, 0.0}; }
+BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.08, 0.0, HotPlate::kSurfaceZ_m + 0.12, 0.0, 0.25, 0.0}; }
 
 TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time_s_(style.put_time_s) {
   if (!on_plate(object, 0.045)) {
@@ -50,13 +51,28 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   }
   const double T = style.put_time_s;
   const double* j = style.phase_jitter;
-  // Shares of the time to the put; the jitter moves the boundaries, not the total.
-  const double reach = 0.24 * (1 + j[0]);
-  const double slide = 0.20 * (1 + j[1]);
-  const double lift = 0.12 * (1 + j[2]);
-  const double transport = 0.32 * (1 + j[3]);
-  const double descend = 0.12 * (1 + j[4]);
-  const double scale = T / (reach + slide + lift + transport + descend);
+  // Each phase takes its share of the time to the put, but a person does not hurry the
+  // delicate ones past a minimum: at short T the slack comes out of reaching and carrying.
+  std::array<double, 5> share = {0.24 * (1 + j[0]), 0.20 * (1 + j[1]), 0.12 * (1 + j[2]), 0.32 * (1 + j[3]),
+                                 0.12 * (1 + j[4])};
+  constexpr std::array<double, 5> kMinimum_s = {0.5, 0.45, 0.5, 0.6, 0.45};
+  const double total_share = share[0] + share[1] + share[2] + share[3] + share[4];
+  std::array<double, 5> d{};
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = share[i] / total_share * T;
+  double deficit = 0.0;
+  double flexible = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d[i] < kMinimum_s[i]) {
+      deficit += kMinimum_s[i] - d[i];
+      d[i] = kMinimum_s[i];
+    } else if (i == 0 || i == 3) {
+      flexible += d[i];
+    }
+  }
+  for (const std::size_t i : {std::size_t{0}, std::size_t{3}}) {
+    if (flexible > 0.0) d[i] -= deficit * d[i] / flexible;
+  }
+  const double reach = d[0], slide = d[1], lift = d[2], transport = d[3], descend = d[4];
 
   const double px = object.x_m + style.placement_dx_m;
   const double py = object.y_m + style.placement_dy_m;
@@ -85,15 +101,15 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double tip_drop = half_blade * std::sin(-kPutPitch);
   const BladeWaypoint touch{above_tray.x_m, above_tray.y_m, tray_z + tip_drop + 0.0005 - 0.004, azimuth, kPutPitch, 0.0};
   const BladeWaypoint pulled{touch.x_m - 0.09 * ux, touch.y_m - 0.09 * uy, tray_z + 0.035, azimuth, -0.05, 0.0};
-  const BladeWaypoint away{pulled.x_m, pulled.y_m, tray_z + 0.12, azimuth, 0.0, 0.0};
+  const BladeWaypoint away{pulled.x_m, pulled.y_m, tray_z + 0.12, azimuth, 0.25, 0.0};
 
   segments_.push_back({0.0, 0.0, home(), home(), false, TaskPhase::reach});
-  add(0.7 * reach * scale, hover, TaskPhase::reach);
-  add(0.3 * reach * scale, approach, TaskPhase::reach);
-  add(slide * scale, under, TaskPhase::slide);
-  add(lift * scale, lifted, TaskPhase::lift);
-  add(transport * scale, above_tray, TaskPhase::transport, true);
-  add(descend * scale, touch, TaskPhase::put);
+  add(0.7 * reach, hover, TaskPhase::reach);
+  add(0.3 * reach, approach, TaskPhase::reach);
+  add(slide, under, TaskPhase::slide);
+  add(lift, lifted, TaskPhase::lift);
+  add(transport, above_tray, TaskPhase::transport, true);
+  add(descend, touch, TaskPhase::put);
   add(0.25, touch, TaskPhase::put);  // press: the θ2 reaction torque rises past its threshold
   add(0.6, pulled, TaskPhase::retreat);
   add(0.6, away, TaskPhase::retreat);

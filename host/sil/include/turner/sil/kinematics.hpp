@@ -39,11 +39,17 @@ class BladeKinematics {
   // when the target is out of reach or beyond a joint limit (residual above 1 mm / 0.01 rad).
   [[nodiscard]] std::optional<PerJoint<double>> inverse(const BladePose& target, const PerJoint<double>& seed) const;
 
+  // Diagonal of the joint-space inertia of leader plus follower, both at q [kg·m²]: how heavy
+  // each joint of the pair is to move.
+  [[nodiscard]] PerJoint<double> pair_inertia(const PerJoint<double>& q) const;
+
  private:
   const mjModel_* model_;
   mjData_* data_;
   PerJoint<int> qpos_{};
   PerJoint<int> dof_{};
+  PerJoint<int> leader_qpos_{};
+  PerJoint<int> leader_dof_{};
   PerJoint<double> lower_{};
   PerJoint<double> upper_{};
   int site_ = 0;

@@ -30,7 +30,7 @@ struct Turner {
   static constexpr double kHandleStart_m = 0.040;  // from the hand origin, along its axis
   // The handle is held at this angle to the hand's axis (about the hand's y), which keeps
   // the wrist pitch θ6 well clear of 0, the wrist singularity, over the whole task.
-  static constexpr double kMount_rad = -0.8;
+  static constexpr double kMount_rad = -1.3;
   static constexpr double kHandleLength_m = 0.140;
   static constexpr double kCrank_rad = -0.436;     // 25°, toward the hand's −x
   static constexpr double kBladeLength_m = 0.100;

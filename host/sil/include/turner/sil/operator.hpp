@@ -16,10 +16,12 @@ namespace turner::sil {
 
 class JointTrajectory {
  public:
-  JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q);
+  // q: joint angles at each sample; inertia: how heavy each joint of the leader–follower pair
+  // is at that posture.
+  JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q, std::vector<PerJoint<double>> inertia);
 
   struct Sample {
-    PerJoint<double> q, qd, qdd;
+    PerJoint<double> q, qd, qdd, inertia;
   };
   [[nodiscard]] Sample at(double t_s) const;
   [[nodiscard]] double duration_s() const { return period_ * static_cast<double>(q_.size() - 1); }
@@ -27,7 +29,7 @@ class JointTrajectory {
 
  private:
   double period_;
-  std::vector<PerJoint<double>> q_, qd_, qdd_;
+  std::vector<PerJoint<double>> q_, qd_, qdd_, inertia_;
 };
 
 // Joint angles θ3 and θ8 are held: θ3 at 0 (as the controller holds it), θ8 closed on the
@@ -40,18 +42,24 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
 struct HandImpedance {
   double natural_frequency_rad_s = 12.0;
   double damping_ratio = 0.8;
+  // A person notices a position error that persists and leans against it: an integral
+  // action with this time constant (the load of the turner on the wrist, say).
+  double correction_time_s = 0.25;
 };
 
 class Operator {
  public:
   Operator(JointTrajectory motion, const HandImpedance& hand);
-  // The hand's torques on the leader's joints at time t, given how the leader moves.
-  [[nodiscard]] PerJoint<double> torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) const;
+  // The hand's torques on the leader's joints at time t, given how the leader moves; called
+  // once per physics step, in time order.
+  PerJoint<double> torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd);
   [[nodiscard]] const JointTrajectory& motion() const { return motion_; }
 
  private:
   JointTrajectory motion_;
-  PerJoint<double> stiffness_{}, damping_{}, inertia_{};
+  HandImpedance hand_;
+  PerJoint<double> integral_{};
+  double last_t_s_ = 0.0;
 };
 
 }  // namespace turner::sil
