@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(turner-bench-control control_tick_benchmark.cpp)
 target_link_libraries(turner-bench-control PRIVATE turner_common benchmark::benchmark)
 turner_host_code(turner-bench-control)
+
+add_executable(turner-bench-nn-training nn_training_benchmark.cpp)
+target_link_libraries(turner-bench-nn-training PRIVATE turner_nn_host benchmark::benchmark)
+turner_host_code(turner-bench-nn-training)

@@ -5,12 +5,18 @@
 #include <exception>
 #include <stdexcept>
 
+#include "model_command.hpp"
+#include "quantize_command.hpp"
 #include "teleop_rig_command.hpp"
+#include "train_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"turner: learning fast nonprehensile manipulation with bilateral control, on a CRANE-X7 pair"};
   app.require_subcommand(1);
   turner::cli::add_teleop_rig_command(app);
+  turner::cli::add_train_command(app);
+  turner::cli::add_quantize_command(app);
+  turner::cli::add_model_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,3 +16,4 @@ add_executable(turner-tests-common
 target_link_libraries(turner-tests-common PRIVATE turner_common turner_sim GTest::gtest_main)
 turner_host_code(turner-tests-common)
 gtest_discover_tests(turner-tests-common DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
+add_subdirectory(nn)

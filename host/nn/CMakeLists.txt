@@ -1,0 +1,40 @@
+# The host side of the S2SM model: episodes → sequences, the Eigen trainer, the quantiser,
+# model blobs, evaluation and loss curves.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_library(turner_nn_host STATIC
+  src/adam.cpp
+  src/batch.cpp
+  src/blob_writer.cpp
+  src/bptt.cpp
+  src/byte_io.cpp
+  src/checkpoint.cpp
+  src/demonstrations.cpp
+  src/episode_sequences.cpp
+  src/evaluation.cpp
+  src/float_export.cpp
+  src/loaded_model.cpp
+  src/loss_curve.cpp
+  src/min_max.cpp
+  src/parameters.cpp
+  src/quantiser.cpp
+  src/synthetic_demonstrations.cpp
+  src/trainer.cpp
+  src/training_data.cpp
+  src/training_run.cpp
+)
+target_include_directories(turner_nn_host PUBLIC include ${PROJECT_SOURCE_DIR}/host/dataset/include)
+target_link_libraries(turner_nn_host PUBLIC turner_common Eigen3::Eigen fmt::fmt Threads::Threads)
+turner_host_code(turner_nn_host)
+
+# The trainer's matrix products are most of its time: let Eigen use the build machine's
+# vector units (AVX2/AVX-512 and FMA on the machines this runs on). Off for a portable binary.
+# Public: Eigen's object layout depends on the vector width, so everything that includes
+# these headers must be compiled alike.
+option(TURNER_NN_NATIVE "Compile the trainer for the build machine's CPU (-march=native)" ON)
+if(TURNER_NN_NATIVE)
+  # GCC 12 warns about its own AVX-512 intrinsic headers as Eigen inlines them (a known
+  # false positive of -Wmaybe-uninitialized).
+  target_compile_options(turner_nn_host PUBLIC -march=native -Wno-maybe-uninitialized)
+endif()

@@ -1,0 +1,97 @@
+// Mini-batch training of the S2SM network (Sec. V-A): MSE loss, Adam, batches of 100
+// sequences by default, shuffled each epoch; after each epoch the validation loss, the best
+// parameters so far kept, and a stop once it has not improved for `patience` epochs.
+//
+// Both cores: each mini-batch is split into `threads` shards (longest sequences dealt out in
+// turn, so the shards take equal time), each shard runs forward and backward on its own
+// thread and workspace, and the shard gradients are summed in shard order. The result
+// depends on the seed and the thread count only, never on timing.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "turner/nn_host/adam.hpp"
+#include "turner/nn_host/batch.hpp"
+#include "turner/nn_host/parameters.hpp"
+
+namespace turner::nn_host {
+
+struct TrainConfig {
+  std::size_t layers = 2;
+  std::size_t units = 64;
+  std::size_t batch_size = 100;
+  double learning_rate = 1e-3;
+  std::size_t max_epochs = 1000;
+  std::size_t patience = 100;  // epochs without a better validation loss before stopping
+  double feedback = 1.0;       // α of the S2SM feedback (bptt.hpp)
+  // α rises linearly from 0 over these first epochs: the network first learns the one-step
+  // prediction from recorded inputs, then comes to rely on its own. Started at full
+  // feedback, an untrained network feeds itself noise and the loss stalls near the
+  // variance of the targets. Validation always uses the full α.
+  std::size_t feedback_warmup_epochs = 20;
+  bool through_feedback = true;  // backpropagate along the fed-back predictions
+  double clip_norm = 1.0;      // global gradient norm limit; 0 turns clipping off
+  std::uint64_t seed = 1;
+  std::size_t threads = 2;
+};
+
+struct EpochRecord {
+  std::size_t epoch = 0;  // 1-based
+  double training_loss = 0.0;
+  double validation_loss = 0.0;
+  double seconds = 0.0;
+};
+
+// Everything a checkpoint holds: training continues from it exactly as if never stopped.
+struct TrainingState {
+  TrainConfig config;
+  NetShape shape;
+  std::uint64_t dataset_hash = 0;
+  Parameters<float> parameters;
+  Parameters<float> best;
+  AdamState adam;
+  std::uint64_t rng_state = 0;
+  std::size_t epoch = 0;  // completed epochs
+  std::size_t best_epoch = 0;
+  double best_validation_loss = std::numeric_limits<double>::infinity();
+  std::vector<EpochRecord> history;
+};
+
+TrainingState fresh_training(const TrainConfig& config, const NetShape& shape, std::uint64_t dataset_hash);
+
+class Trainer {
+ public:
+  // The sequences must outlive the trainer.
+  Trainer(const std::vector<SequenceData>& training, const std::vector<SequenceData>& validation, TrainingState state);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  EpochRecord run_epoch();
+  [[nodiscard]] bool finished() const;
+  [[nodiscard]] const TrainingState& state() const { return state_; }
+
+  // MSE in normalised units over the sequences, with the full training feedback α.
+  double loss(const Parameters<float>& parameters, const std::vector<SequenceData>& sequences);
+
+  // α in the given (1-based) epoch.
+  [[nodiscard]] double feedback_in_epoch(std::size_t epoch) const;
+
+ private:
+  struct Shard;
+  // Mean of the shard losses; the summed gradient in gradient_.
+  double batch_gradient(const std::vector<const SequenceData*>& batch, float feedback);
+  std::vector<std::vector<const SequenceData*>> deal(std::vector<const SequenceData*> sequences) const;
+
+  const std::vector<SequenceData>& training_;
+  const std::vector<SequenceData>& validation_;
+  TrainingState state_;
+  std::vector<std::unique_ptr<Shard>> shards_;
+  Parameters<float> gradient_;
+};
+
+}  // namespace turner::nn_host

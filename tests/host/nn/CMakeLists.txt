@@ -1,0 +1,10 @@
+add_executable(turner-tests-nn
+  gradient_check_test.cpp
+  episode_sequences_test.cpp
+  fixed_point_test.cpp
+  model_blob_test.cpp
+  training_test.cpp
+)
+target_link_libraries(turner-tests-nn PRIVATE turner_nn_host GTest::gtest_main)
+turner_host_code(turner-tests-nn)
+gtest_discover_tests(turner-tests-nn DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)

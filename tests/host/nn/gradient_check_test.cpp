@@ -1,0 +1,84 @@
+// Backpropagation through time, the S2SM feedback included, against central finite
+// differences in double precision, parameter group by parameter group.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "turner/nn_host/bptt.hpp"
+
+namespace {
+
+using namespace turner::nn_host;
+
+std::vector<SequenceData> random_sequences(const NetShape& shape, std::initializer_list<int> lengths) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<SequenceData> out;
+  for (const int n : lengths) {
+    SequenceData s;
+    s.inputs = Eigen::MatrixXf::NullaryExpr(static_cast<Eigen::Index>(shape.inputs), n, [&] { return u(rng); });
+    s.targets = Eigen::MatrixXf::NullaryExpr(static_cast<Eigen::Index>(shape.outputs), n, [&] { return u(rng); });
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+struct GroupError {
+  std::string name;
+  double relative;  // ‖analytic − numeric‖ / (‖analytic‖ + ‖numeric‖)
+  double norm;
+};
+
+std::vector<GroupError> check(const NetShape& shape, double feedback) {
+  const auto sequences = random_sequences(shape, {7, 5, 4, 4});
+  std::vector<const SequenceData*> pointers;
+  for (const auto& s : sequences) pointers.push_back(&s);
+  const Batch<double> batch = make_batch<double>(pointers);
+  const double scale = 1.0 / static_cast<double>(batch.values);
+
+  Parameters<double> p(shape);
+  initialise(p, 3);
+  Bptt<double> bptt;
+  Parameters<double> analytic(shape);
+  bptt.forward(p, batch, feedback);
+  bptt.backward(p, batch, feedback, scale, analytic);
+
+  std::vector<GroupError> errors;
+  for (const auto& group : p.groups()) {
+    double diff2 = 0.0, a2 = 0.0, n2 = 0.0;
+    for (std::size_t k = group.offset; k < group.offset + group.size; ++k) {
+      const double saved = p.flat()[k];
+      const double h = 1e-6;
+      p.flat()[k] = saved + h;
+      const double up = scale * bptt.forward(p, batch, feedback);
+      p.flat()[k] = saved - h;
+      const double down = scale * bptt.forward(p, batch, feedback);
+      p.flat()[k] = saved;
+      const double numeric = (up - down) / (2 * h);
+      const double a = analytic.flat()[k];
+      diff2 += (a - numeric) * (a - numeric);
+      a2 += a * a;
+      n2 += numeric * numeric;
+    }
+    errors.push_back({group.name, std::sqrt(diff2) / (std::sqrt(a2) + std::sqrt(n2)), std::sqrt(a2)});
+  }
+  return errors;
+}
+
+class GradientCheck : public ::testing::TestWithParam<double> {};
+
+TEST_P(GradientCheck, EveryParameterGroupMatchesFiniteDifferences) {
+  const NetShape shape{.inputs = 5, .outputs = 6, .fed_back = 3, .layers = 3, .units = 4};
+  for (const GroupError& e : check(shape, GetParam())) {
+    SCOPED_TRACE(e.name);
+    EXPECT_GT(e.norm, 1e-6) << "the group's gradient vanishes, so the check would prove nothing";
+    EXPECT_LT(e.relative, 1e-4);
+    RecordProperty(e.name, std::to_string(e.relative));
+  }
+}
+
+// Teacher forcing, a mix, and pure S2SM feedback.
+INSTANTIATE_TEST_SUITE_P(Feedback, GradientCheck, ::testing::Values(0.0, 0.6, 1.0));
+
+}  // namespace
