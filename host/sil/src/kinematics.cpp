@@ -44,7 +44,8 @@ BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, dou
   return {position, {length, width, normal}};
 }
 
-BladeKinematics::BladeKinematics(const mjModel_* model) : model_(model), data_(mj_makeData(model)) {
+BladeKinematics::BladeKinematics(const mjModel_* model) : model_(mj_copyModel(nullptr, model)), data_(mj_makeData(model_)) {
+  model_->opt.disableflags |= mjDSBL_CONTACT;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const std::string name = std::string(mjcf_names::kFollowerPrefix) + "joint" + std::to_string(i + 1);
     const int j = mj_name2id(model, mjOBJ_JOINT, name.c_str());
@@ -59,11 +60,45 @@ BladeKinematics::BladeKinematics(const mjModel_* model) : model_(model), data_(m
     leader_qpos_[i] = model->jnt_qposadr[l];
     leader_dof_[i] = model->jnt_dofadr[l];
   }
+  const int twin = mj_name2id(model, mjOBJ_JOINT, "follower_finger_b");
+  const int leader_twin = mj_name2id(model, mjOBJ_JOINT, "leader_finger_b");
+  twin_qpos_ = model->jnt_qposadr[twin];
+  twin_dof_ = model->jnt_dofadr[twin];
+  leader_twin_qpos_ = model->jnt_qposadr[leader_twin];
+  leader_twin_dof_ = model->jnt_dofadr[leader_twin];
   site_ = mj_name2id(model, mjOBJ_SITE, mjcf_names::kBladeSite);
   if (site_ < 0) throw std::runtime_error("SIL model has no blade site");
 }
 
-BladeKinematics::~BladeKinematics() { mj_deleteData(data_); }
+BladeKinematics::~BladeKinematics() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+BladeKinematics::PairTorques BladeKinematics::inverse_dynamics(const PerJoint<double>& q, const PerJoint<double>& qd,
+                                                              const PerJoint<double>& qdd) const {
+  mj_resetData(model_, data_);
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    for (const auto& [qadr, dof] : {std::pair{qpos_[i], dof_[i]}, std::pair{leader_qpos_[i], leader_dof_[i]}}) {
+      data_->qpos[qadr] = q[i];
+      data_->qvel[dof] = qd[i];
+      data_->qacc[dof] = qdd[i];
+    }
+  }
+  // The gripper's twin finger moves as its equality constraint says.
+  for (const auto& [qadr, dof] : {std::pair{twin_qpos_, twin_dof_}, std::pair{leader_twin_qpos_, leader_twin_dof_}}) {
+    data_->qpos[qadr] = -q[joint(8)];
+    data_->qvel[dof] = -qd[joint(8)];
+    data_->qacc[dof] = -qdd[joint(8)];
+  }
+  mj_inverse(model_, data_);
+  PairTorques t{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    t.follower[i] = data_->qfrc_inverse[dof_[i]];
+    t.leader[i] = data_->qfrc_inverse[leader_dof_[i]];
+  }
+  return t;
+}
 
 PerJoint<double> BladeKinematics::pair_inertia(const PerJoint<double>& q) const {
   for (std::size_t i = 0; i < kJointCount; ++i) {

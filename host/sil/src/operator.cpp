@@ -24,9 +24,8 @@ std::array<double, 2> acceleration(const TaskPlan& plan, double t) {
 
 }  // namespace
 
-JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q,
-                                 std::vector<PerJoint<double>> inertia)
-    : period_(sample_period_s), q_(std::move(q)), qd_(q_.size()), qdd_(q_.size()), inertia_(std::move(inertia)) {
+JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q)
+    : period_(sample_period_s), q_(std::move(q)), qd_(q_.size()), qdd_(q_.size()) {
   const std::size_t n = q_.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = k == 0 ? 0 : k - 1;
@@ -54,7 +53,6 @@ JointTrajectory::Sample JointTrajectory::at(double t_s) const {
     s.q[i] = q_[k][i] + f * (q_[k1][i] - q_[k][i]);
     s.qd[i] = qd_[k][i] + f * (qd_[k1][i] - qd_[k][i]);
     s.qdd[i] = qdd_[k][i] + f * (qdd_[k1][i] - qdd_[k][i]);
-    s.inertia[i] = inertia_[k][i] + f * (inertia_[k1][i] - inertia_[k][i]);
   }
   if (t_s >= duration_s()) {
     s.qd = {};
@@ -68,7 +66,6 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
   // the warm start that keeps the wrist out of its flipped solutions.
   PerJoint<double> seed{0.0, -0.2, 0.0, -2.1, 0.0, 0.35, 0.0, kGripperClosed_rad};
   std::vector<PerJoint<double>> q;
-  std::vector<PerJoint<double>> inertia;
   const auto samples = static_cast<std::size_t>(std::ceil(plan.duration_s() / kPlanPeriod_s)) + 1;
   q.reserve(samples);
   for (std::size_t k = 0; k < samples; ++k) {
@@ -81,8 +78,10 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
       const auto a = acceleration(plan, t);
       const double along = a[0] * std::cos(w.yaw_rad) + a[1] * std::sin(w.yaw_rad);
       const double across = -a[0] * std::sin(w.yaw_rad) + a[1] * std::cos(w.yaw_rad);
+      // Sideways the blade is turned by θ5 and θ7 together, which are slow near the wrist's
+      // singular posture: the hand leans only half way, and friction does the rest.
       w.pitch_rad += tilt_gain * std::atan(std::max(-along, 0.0) / kGravity);
-      w.roll_rad -= tilt_gain * std::atan(across / kGravity);
+      w.roll_rad -= 0.5 * tilt_gain * std::atan(across / kGravity);
     }
     const BladePose target = blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, w.pitch_rad, w.roll_rad);
     const auto solved = kinematics.inverse(target, seed);
@@ -97,29 +96,69 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
     seed[joint(3)] = 0.0;
     seed[joint(8)] = kGripperClosed_rad;
     q.push_back(seed);
-    inertia.push_back(kinematics.pair_inertia(seed));
   }
-  return JointTrajectory(kPlanPeriod_s, std::move(q), std::move(inertia));
+  return JointTrajectory(kPlanPeriod_s, std::move(q));
 }
 
-Operator::Operator(JointTrajectory motion, const HandImpedance& hand) : motion_(std::move(motion)), hand_(hand) {}
+OperatorModel::OperatorModel(const JointTrajectory& motion, const BladeKinematics& kinematics,
+                             const control::ControllerConfig& config)
+    : period_(kPlanPeriod_s) {
+  const auto samples = static_cast<std::size_t>(std::ceil(motion.duration_s() / period_)) + 1;
+  samples_.reserve(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const JointTrajectory::Sample s = motion.at(static_cast<double>(k) * period_);
+    const PerJoint<double> pair = kinematics.pair_inertia(s.q);
+    const BladeKinematics::PairTorques id = kinematics.inverse_dynamics(s.q, s.qd, s.qdd);
+    PerJoint<float> theta{}, omega{};
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      theta[i] = static_cast<float>(s.q[i]);
+      omega[i] = static_cast<float>(s.qd[i]);
+    }
+    const PerJoint<float> model_l = control::model_torque(config.leader, theta, omega);
+    const PerJoint<float> model_f = control::model_torque(config.follower, theta, omega);
+    Expectation e{};
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      const double jl = config.leader.inertia[i];
+      const double jf = config.follower.inertia[i];
+      const double j = 0.5 * (jl + jf);
+      const double kf = config.gains.kf[i];
+      e.feel[i] = 2.0 * j / kf + pair[i] - jl - jf;
+      e.feedforward[i] = 2.0 * j * s.qdd[i] / kf + (id.leader[i] - jl * s.qdd[i] - model_l[i]) +
+                         (id.follower[i] - jf * s.qdd[i] - model_f[i]);
+    }
+    samples_.push_back(e);
+  }
+}
+
+OperatorModel::Expectation OperatorModel::at(double t_s) const {
+  const double x = std::clamp(t_s / period_, 0.0, static_cast<double>(samples_.size() - 1));
+  const auto k = static_cast<std::size_t>(std::floor(x));
+  const std::size_t k1 = std::min(k + 1, samples_.size() - 1);
+  const double f = x - static_cast<double>(k);
+  Expectation e{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    e.feel[i] = samples_[k].feel[i] + f * (samples_[k1].feel[i] - samples_[k].feel[i]);
+    e.feedforward[i] = samples_[k].feedforward[i] + f * (samples_[k1].feedforward[i] - samples_[k].feedforward[i]);
+  }
+  return e;
+}
+
+Operator::Operator(JointTrajectory motion, OperatorModel model, const HandImpedance& hand)
+    : motion_(std::move(motion)), model_(std::move(model)), hand_(hand) {}
 
 PerJoint<double> Operator::torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd) {
   const JointTrajectory::Sample ref = motion_.at(t_s);
+  const OperatorModel::Expectation expect = model_.at(t_s);
   const double dt = std::max(0.0, t_s - last_t_s_);
   last_t_s_ = t_s;
   const double w = hand_.natural_frequency_rad_s;
   PerJoint<double> tau{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    // What the hand pushes against under four-channel control: the pair's common mode obeys
-    // 2J·θ̈ = K_f·(τ_hand − τ_res), and the observers count the arms' inertia beyond the
-    // nominal J as reaction force, so the hand feels 2J/K_f + (M_leader + M_follower − 2J).
-    const double J = crane_x7::kJ[i];
-    const double m = 2.0 * J / crane_x7::kKf[i] + ref.inertia[i] - 2.0 * J;
     const double error = ref.q[i] - q[i];
     integral_[i] += error * dt;
-    tau[i] = m * (w * w * (error + integral_[i] / hand_.correction_time_s) +
-                  2.0 * hand_.damping_ratio * w * (ref.qd[i] - qd[i]) + ref.qdd[i]);
+    tau[i] = expect.feel[i] * (w * w * (error + integral_[i] / hand_.correction_time_s) +
+                               2.0 * hand_.damping_ratio * w * (ref.qd[i] - qd[i])) +
+             expect.feedforward[i];
   }
   return tau;
 }

@@ -51,8 +51,45 @@ GravityFit identify_gravity(const World& world, ArmSide arm) {
   return {{static_cast<float>(m12(0)), static_cast<float>(m12(1)), static_cast<float>(m3)}, residual};
 }
 
+PerJoint<float> identify_inertia(const World& world, ArmSide arm) {
+  const mjModel* m = world.model();
+  mjData* d = mj_makeData(m);
+  const std::string prefix = arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
+  PerJoint<int> qadr{}, dof{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(i + 1)).c_str());
+    qadr[i] = m->jnt_qposadr[j];
+    dof[i] = m->jnt_dofadr[j];
+  }
+  PerJoint<double> sum{};
+  int poses = 0;
+  // The postures of the task: shoulder and elbow over their working range, the wrist pitched
+  // as it holds the turner over the plate and the tray.
+  for (double t2 = -0.7; t2 <= 0.11; t2 += 0.2) {
+    for (double t4 = -2.4; t4 <= -1.39; t4 += 0.25) {
+      for (double t6 = -1.4; t6 <= -0.49; t6 += 0.3) {
+        mj_resetData(m, d);
+        d->qpos[qadr[1]] = t2;
+        d->qpos[qadr[3]] = t4;
+        d->qpos[qadr[5]] = t6;
+        mj_kinematics(m, d);
+        mj_comPos(m, d);
+        mj_crb(m, d);
+        for (std::size_t i = 0; i < kJointCount; ++i) sum[i] += d->qM[m->dof_Madr[dof[i]]];
+        ++poses;
+      }
+    }
+  }
+  mj_deleteData(d);
+  PerJoint<float> j{};
+  for (std::size_t i = 0; i < kJointCount; ++i) j[i] = static_cast<float>(sum[i] / poses);
+  return j;
+}
+
 control::ControllerConfig sil_controller_config(const World& world) {
   control::ControllerConfig c = control::paper_config();
+  c.leader.inertia = identify_inertia(world, ArmSide::leader);
+  c.follower.inertia = identify_inertia(world, ArmSide::follower);
   c.leader.gravity = identify_gravity(world, ArmSide::leader).coefficients;
   c.follower.gravity = identify_gravity(world, ArmSide::follower).coefficients;
   return c;

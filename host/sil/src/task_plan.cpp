@@ -38,7 +38,7 @@ const char* phase_name(TaskPhase p) {
   return "unknown";
 }
 
-BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.08, 0.0, HotPlate::kSurfaceZ_m + 0.12, 0.0, 0.25, 0.0}; }
+BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.05, 0.0, HotPlate::kSurfaceZ_m + 0.06, 0.0, 0.15, 0.0}; }
 
 TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time_s_(style.put_time_s) {
   if (!on_plate(object, 0.045)) {
@@ -79,13 +79,21 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double plate = HotPlate::kSurfaceZ_m;
   const double half_blade = Turner::kBladeLength_m / 2;
   const double behind = px - 0.045 - half_blade - 0.01;  // blade centre with its tip 1 cm behind the object
-  const BladeWaypoint approach{behind, py, resting(plate, 0.002), 0.0, -0.03, 0.0};
-  const BladeWaypoint hover{behind, py, plate + 0.025, 0.0, -0.03, 0.0};
+  // The blade comes down behind the object tip first and is held pressed onto the plate as
+  // it slides, so that its 1 mm edge stays under the object's edge.
+  constexpr double kPress_m = 0.012;
+  constexpr double kSlidePitch_rad = -0.05;
+  const BladeWaypoint approach{behind, py, resting(plate, kPress_m), 0.0, kSlidePitch_rad, 0.0};
+  const BladeWaypoint hover{behind, py, plate + 0.025, 0.0, kSlidePitch_rad, 0.0};
   // The slide pushes the object ahead to the far rim, where the rim holds it and the blade
   // wedges under it: the slide ends with the tip at the rim, wherever the object started.
   const double rim_x = HotPlate::kCenterX_m + HotPlate::kHalfX_m;
-  const BladeWaypoint under{rim_x - 0.003 - half_blade, py, resting(plate, 0.002), 0.0, -0.03, 0.0};
-  const BladeWaypoint lifted{under.x_m - 0.07, py, plate + style.lift_height_m, 0.0, style.lift_pitch_rad, 0.0};
+  const BladeWaypoint under{rim_x - 0.003 - half_blade, py, resting(plate, kPress_m), 0.0, kSlidePitch_rad, 0.0};
+  // In a hurry a person lifts less high and carries the object level, at the lifted pitch:
+  // the less the turner has to move, the less the arms lag behind the hand.
+  const double hurry = std::clamp((6.0 - T) / 3.0, 0.0, 1.0);
+  const double lift_height = style.lift_height_m * (1.0 - 0.4 * hurry);
+  const BladeWaypoint lifted{under.x_m, py, plate + lift_height, 0.0, style.lift_pitch_rad, 0.0};
 
   // Over the tray the blade points away from the base, its tip just past the tray's centre so
   // that what slides off the tip lands in the middle.
@@ -94,8 +102,10 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double uy = std::sin(azimuth);
   const double tray_z = Tray::kSurfaceZ_m;
   const double over = -0.02;  // blade centre before the tray centre, along the blade
-  const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, tray_z + 0.07, azimuth,
-                                 0.15, 0.0};
+  const double carry_z = (1.0 - hurry) * (tray_z + 0.07) + hurry * lifted.z_m;
+  const double carry_pitch = (1.0 - hurry) * 0.15 + hurry * style.lift_pitch_rad;
+  const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, carry_z, azimuth,
+                                 carry_pitch, 0.0};
   constexpr double kPutPitch = -0.30;
   // Blade centre height at which the tip (half a blade ahead, pitched down) meets the tray.
   const double tip_drop = half_blade * std::sin(-kPutPitch);
@@ -104,8 +114,10 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const BladeWaypoint away{pulled.x_m, pulled.y_m, tray_z + 0.12, azimuth, 0.25, 0.0};
 
   segments_.push_back({0.0, 0.0, home(), home(), false, TaskPhase::reach});
-  add(0.7 * reach, hover, TaskPhase::reach);
-  add(0.3 * reach, approach, TaskPhase::reach);
+  // Touching down is not hurried: at least a quarter second, however fast the task.
+  const double touch_down = std::max(0.25, 0.3 * reach);
+  add(reach - touch_down, hover, TaskPhase::reach);
+  add(touch_down, approach, TaskPhase::reach);
   add(slide, under, TaskPhase::slide);
   add(lift, lifted, TaskPhase::lift);
   add(transport, above_tray, TaskPhase::transport, true);

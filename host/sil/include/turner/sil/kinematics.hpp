@@ -28,6 +28,7 @@ BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, dou
 
 class BladeKinematics {
  public:
+  // Works on its own copy of the model, with contacts disabled: the arms' free-space motion.
   explicit BladeKinematics(const mjModel_* model);
   ~BladeKinematics();
   BladeKinematics(const BladeKinematics&) = delete;
@@ -43,9 +44,22 @@ class BladeKinematics {
   // each joint of the pair is to move.
   [[nodiscard]] PerJoint<double> pair_inertia(const PerJoint<double>& q) const;
 
+  // Rigid-body inverse dynamics of each arm moving along (q, q̇, q̈) in free space, joint
+  // damping included: the torques that motion takes, for the leader and for the follower
+  // (which carries the turner).
+  struct PairTorques {
+    PerJoint<double> leader, follower;
+  };
+  [[nodiscard]] PairTorques inverse_dynamics(const PerJoint<double>& q, const PerJoint<double>& qd,
+                                             const PerJoint<double>& qdd) const;
+
  private:
-  const mjModel_* model_;
+  mjModel_* model_;
   mjData_* data_;
+  int twin_qpos_ = 0;
+  int twin_dof_ = 0;
+  int leader_twin_qpos_ = 0;
+  int leader_twin_dof_ = 0;
   PerJoint<int> qpos_{};
   PerJoint<int> dof_{};
   PerJoint<int> leader_qpos_{};

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "turner/control/controller_config.hpp"
 #include "turner/robot/joints.hpp"
 #include "turner/sil/kinematics.hpp"
 #include "turner/sil/task_plan.hpp"
@@ -16,12 +17,10 @@ namespace turner::sil {
 
 class JointTrajectory {
  public:
-  // q: joint angles at each sample; inertia: how heavy each joint of the leader–follower pair
-  // is at that posture.
-  JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q, std::vector<PerJoint<double>> inertia);
+  explicit JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q);
 
   struct Sample {
-    PerJoint<double> q, qd, qdd, inertia;
+    PerJoint<double> q, qd, qdd;
   };
   [[nodiscard]] Sample at(double t_s) const;
   [[nodiscard]] double duration_s() const { return period_ * static_cast<double>(q_.size() - 1); }
@@ -29,7 +28,7 @@ class JointTrajectory {
 
  private:
   double period_;
-  std::vector<PerJoint<double>> q_, qd_, qdd_, inertia_;
+  std::vector<PerJoint<double>> q_, qd_, qdd_;
 };
 
 // Joint angles θ3 and θ8 are held: θ3 at 0 (as the controller holds it), θ8 closed on the
@@ -38,6 +37,26 @@ inline constexpr double kGripperClosed_rad = 0.3;
 
 // Throws std::runtime_error naming the time when the plan leaves the arm's reach.
 JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain);
+
+// What a practised hand expects to push along the motion, from its internal model of the arms:
+// the feel of each joint (for its impedance) and the torque the motion takes (its
+// feedforward). Under four-channel control (eqs. 3–4) the pair's common mode obeys
+// 2J·θ̈ = −K_f·(τ_res,l + τ_res,f), and each observer counts as reaction torque what the
+// nominal model J·θ̈ + m(θ, θ̇) does not explain; with the hand's torque in the leader's:
+//   τ_hand = 2J·θ̈/K_f + Σ_arms (ID(θ, θ̇, θ̈) − J·θ̈ − m(θ, θ̇)).
+class OperatorModel {
+ public:
+  OperatorModel(const JointTrajectory& motion, const BladeKinematics& kinematics, const control::ControllerConfig& config);
+  struct Expectation {
+    PerJoint<double> feel;         // effective inertia of each joint [kg·m²]
+    PerJoint<double> feedforward;  // [N·m]
+  };
+  [[nodiscard]] Expectation at(double t_s) const;
+
+ private:
+  double period_;
+  std::vector<Expectation> samples_;
+};
 
 struct HandImpedance {
   double natural_frequency_rad_s = 12.0;
@@ -49,7 +68,7 @@ struct HandImpedance {
 
 class Operator {
  public:
-  Operator(JointTrajectory motion, const HandImpedance& hand);
+  Operator(JointTrajectory motion, OperatorModel model, const HandImpedance& hand);
   // The hand's torques on the leader's joints at time t, given how the leader moves; called
   // once per physics step, in time order.
   PerJoint<double> torque(double t_s, const PerJoint<double>& q, const PerJoint<double>& qd);
@@ -57,6 +76,7 @@ class Operator {
 
  private:
   JointTrajectory motion_;
+  OperatorModel model_;
   HandImpedance hand_;
   PerJoint<double> integral_{};
   double last_t_s_ = 0.0;
