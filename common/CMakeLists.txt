@@ -6,11 +6,9 @@ add_library(turner_common STATIC
   src/crc32.cpp
   src/four_channel_law.cpp
   src/limit_report.cpp
-  src/nn/activation_tables.cpp
   src/nn/blob_error.cpp
   src/nn/fixed_lstm.cpp
   src/nn/float_lstm.cpp
-  src/nn/int8_rows.cpp
   src/nn/lstm_engine.cpp
   src/nn/model_blob.cpp
   src/nn/s2sm_io.cpp

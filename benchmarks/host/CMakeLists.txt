@@ -7,3 +7,7 @@ turner_host_code(turner-bench-control)
 add_executable(turner-bench-nn-training nn_training_benchmark.cpp)
 target_link_libraries(turner-bench-nn-training PRIVATE turner_nn_host benchmark::benchmark)
 turner_host_code(turner-bench-nn-training)
+
+add_executable(turner-bench-nn-inference nn_inference_benchmark.cpp)
+target_link_libraries(turner-bench-nn-inference PRIVATE turner_common benchmark::benchmark)
+turner_host_code(turner-bench-nn-inference)

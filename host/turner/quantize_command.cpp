@@ -41,7 +41,7 @@ void run(const Options& o) {
   const nn_host::BlobProvenance provenance{v.provenance.dataset_hash, v.provenance.seed, v.provenance.epochs,
                                            v.provenance.validation_loss, v.provenance.source.data()};
   const std::vector<std::uint8_t> blob = nn_host::export_int8_blob(p, nn_host::import_normalisation(v), provenance,
-                                                                   formats, nn_host::self_test_inputs(data));
+                                                                   formats, calibration, nn_host::self_test_inputs(data));
   nn_host::write_file_atomically(o.out, blob);
 
   fmt::print("calibrated on {} training sequences: |input| ≤ {:.3f} (normalised) → inputs stored as x/2^{}\n",

@@ -40,18 +40,22 @@ void FixedLstmCore::load_input(std::span<const float, kInputs> input) {
 
 void FixedLstmCore::run_units(std::size_t layer, std::size_t first, std::size_t end) {
   const LayerView& w = model_.layers[layer];
-  const std::size_t columns = model_.dims.layer_columns(layer);
+  const std::size_t inputs = model_.dims.layer_inputs(layer);
+  const std::size_t units = model_.dims.units;
   const std::int16_t* const xh = state_.xh[layer];
   std::int16_t* const c = state_.c[layer];
   std::int16_t* const h = state_.new_h(layer, model_.dims.layers);
   const int cell_frac = static_cast<int>(w.cell_frac_bits);
   for (std::size_t j = first; j < end; ++j) {
-    std::int32_t acc[kGates];
-    dot_rows4(w.weights_q + j * kGates * columns, xh, columns, acc);
+    const std::int8_t* const block = w.weights_q + j * kGates * (inputs + units);
+    std::int32_t acc_x[kGates], acc_h[kGates];
+    dot_rows4(block, xh, inputs, acc_x);
+    dot_rows4(block + kGates * inputs, xh + inputs, units, acc_h);
     std::int16_t z[kGates];
     for (std::size_t g = 0; g < kGates; ++g) {
       const std::size_t row = blob::gate_row(j, g);
-      z[g] = saturate16(requantize(acc[g], w.multiplier[row], w.shift[row]) + w.bias_q12[row]);
+      z[g] = saturate16(requantize(acc_x[g], w.multiplier_x[row], w.shift_x[row]) +
+                        requantize(acc_h[g], w.multiplier_h[row], w.shift_h[row]) + w.bias_q12[row]);
     }
     const std::int32_t i = sigmoid_q15(z[0]);
     const std::int32_t f = sigmoid_q15(z[1]);

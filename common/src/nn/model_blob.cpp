@@ -90,24 +90,36 @@ std::optional<Error> check_normalisation(const Normalisation& n) {
   return std::nullopt;
 }
 
-std::optional<Error> check_int8_layer(const LayerView& layer, std::uint32_t number) {
-  if (layer.cell_frac_bits < fixed::kMinCellFracBits || layer.cell_frac_bits > fixed::kMaxCellFracBits) {
-    return Error{Field::cell_frac_bits, Problem::out_of_range, number, 0, layer.cell_frac_bits,
-                 fixed::kMaxCellFracBits, fixed::kMinCellFracBits};
-  }
-  for (std::size_t r = 0; r < layer.multiplier.size(); ++r) {
-    const std::int32_t m = layer.multiplier[r];
+std::optional<Error> check_multipliers(const PackedArray<std::int32_t>& multiplier,
+                                       const PackedArray<std::uint8_t>& shift, std::uint32_t number) {
+  for (std::size_t r = 0; r < multiplier.size(); ++r) {
+    const std::int32_t m = multiplier[r];
     if (m < 0) {
-      return Error{Field::row_multiplier, Problem::out_of_range, number, static_cast<std::uint32_t>(r),
-                   m, 0x7FFFFFFF, 0};
+      return Error{Field::row_multiplier, Problem::out_of_range, number, static_cast<std::uint32_t>(r), m, 0x7FFFFFFF, 0};
     }
-    const std::uint8_t s = layer.shift[r];
+    const std::uint8_t s = shift[r];
     if (s < fixed::kMinShift || s > fixed::kMaxShift) {
       return Error{Field::row_shift, Problem::out_of_range, number, static_cast<std::uint32_t>(r), s,
                    fixed::kMaxShift, fixed::kMinShift};
     }
   }
   return std::nullopt;
+}
+
+std::optional<Error> check_int8_layer(const LayerView& layer, std::uint32_t number) {
+  if (layer.cell_frac_bits < fixed::kMinCellFracBits || layer.cell_frac_bits > fixed::kMaxCellFracBits) {
+    return Error{Field::cell_frac_bits, Problem::out_of_range, number, 0, layer.cell_frac_bits,
+                 fixed::kMaxCellFracBits, fixed::kMinCellFracBits};
+  }
+  for (std::size_t r = 0; r < layer.bias_q12.size(); ++r) {
+    const std::int32_t bias = layer.bias_q12[r];
+    if (bias < -fixed::kMaxBiasQ12 || bias > fixed::kMaxBiasQ12) {
+      return Error{Field::gate_bias, Problem::out_of_range, number, static_cast<std::uint32_t>(r), bias,
+                   fixed::kMaxBiasQ12, -fixed::kMaxBiasQ12};
+    }
+  }
+  if (const auto e = check_multipliers(layer.multiplier_x, layer.shift_x, number)) return e;
+  return check_multipliers(layer.multiplier_h, layer.shift_h, number);
 }
 
 // −128 would break the no-overflow bound of the int8 kernels (model_dims.hpp).
@@ -193,8 +205,10 @@ Expected<ModelView, Error> parse_model_blob(std::span<const std::uint8_t> bytes)
     if (int8) {
       layer.cell_frac_bits = read<std::uint32_t>(bytes, l.cell_frac_bits);
       layer.bias_q12 = array_at<std::int32_t>(bytes, l.bias, rows);
-      layer.multiplier = array_at<std::int32_t>(bytes, l.multiplier, rows);
-      layer.shift = array_at<std::uint8_t>(bytes, l.shift, rows);
+      layer.multiplier_x = array_at<std::int32_t>(bytes, l.multiplier_x, rows);
+      layer.shift_x = array_at<std::uint8_t>(bytes, l.shift_x, rows);
+      layer.multiplier_h = array_at<std::int32_t>(bytes, l.multiplier_h, rows);
+      layer.shift_h = array_at<std::uint8_t>(bytes, l.shift_h, rows);
       layer.weights_q = reinterpret_cast<const std::int8_t*>(bytes.data() + l.weights);
       if (const auto e = check_int8_layer(layer, number)) return Unexpected<Error>{*e};
       if (const auto e = check_symmetric(Field::gate_weights, layer.weights_q, view.dims.layer_weights(k), number)) {

@@ -54,21 +54,41 @@ std::uint32_t integer_bits_for(double magnitude) {
 }  // namespace
 
 Calibration calibrate(const Parameters<float>& p, const std::vector<SequenceData>& training) {
+  const NetShape& shape = p.shape();
   Calibration c;
-  c.max_abs_cell.assign(p.shape().layers, 0.0f);
+  c.max_abs_cell.assign(shape.layers, 0.0f);
+  for (std::size_t l = 0; l < shape.layers; ++l) {
+    c.mean_columns.push_back(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(shape.layer_inputs(l) + shape.units)));
+  }
+  double columns = 0.0;
   Bptt<float> bptt;
   constexpr std::size_t kBatch = 100;
   for (std::size_t first = 0; first < training.size(); first += kBatch) {
-    std::vector<const SequenceData*> batch;
+    std::vector<const SequenceData*> sequences;
     for (std::size_t i = first; i < std::min(training.size(), first + kBatch); ++i) {
-      batch.push_back(&training[i]);
+      sequences.push_back(&training[i]);
       c.max_abs_input = std::max(c.max_abs_input, training[i].inputs.cwiseAbs().maxCoeff());
     }
-    bptt.forward(p, make_batch<float>(batch), 0.0f);
-    for (std::size_t l = 0; l < p.shape().layers; ++l) {
+    const Batch<float> batch = make_batch<float>(sequences);
+    bptt.forward(p, batch, 0.0f);
+    const auto B = static_cast<Eigen::Index>(batch.columns);
+    for (std::size_t t = 0; t < batch.steps; ++t) {
+      const auto n = static_cast<Eigen::Index>(batch.active[t]);
+      const Eigen::Index col = static_cast<Eigen::Index>(t) * B;
+      for (std::size_t l = 0; l < shape.layers; ++l) {
+        Eigen::VectorXd& mean = c.mean_columns[l];
+        const Eigen::Index in = static_cast<Eigen::Index>(shape.layer_inputs(l));
+        const auto x = l == 0 ? bptt.inputs().middleCols(col, n) : bptt.hidden(l - 1).middleCols(col + B, n);
+        mean.head(in) += x.cast<double>().rowwise().sum();
+        mean.tail(mean.size() - in) += bptt.hidden(l).middleCols(col, n).cast<double>().rowwise().sum();
+      }
+      columns += static_cast<double>(n);
+    }
+    for (std::size_t l = 0; l < shape.layers; ++l) {
       c.max_abs_cell[l] = std::max(c.max_abs_cell[l], bptt.cells(l).cwiseAbs().maxCoeff());
     }
   }
+  for (Eigen::VectorXd& mean : c.mean_columns) mean /= columns;
   return c;
 }
 
@@ -84,40 +104,76 @@ FixedFormats choose_formats(const Calibration& c) {
   return f;
 }
 
+namespace {
+
+// One part (W_x or W_h) of a gate row: its scale and int8 codes, and what its rounding
+// shifts the pre-activation by on average.
+struct QuantisedPart {
+  double scale = 1.0;
+  std::vector<std::int8_t> codes;
+  double mean_error = 0.0;
+};
+
+// weights are the real values as applied to inputs stored ×1/gain, means the inputs' means.
+QuantisedPart quantise_part(const std::vector<double>& weights, double gain, const Eigen::VectorXd& means,
+                            Eigen::Index first_mean) {
+  QuantisedPart q;
+  double largest = 0.0;
+  for (const double w : weights) largest = std::max(largest, std::abs(w * gain));
+  if (largest > 0.0) q.scale = largest / fx::kWeightMax;
+  for (std::size_t c = 0; c < weights.size(); ++c) {
+    q.codes.push_back(quantise(weights[c] * gain, q.scale));
+    const double represented = q.codes.back() * q.scale / gain;
+    q.mean_error += (weights[c] - represented) * means(first_mean + static_cast<Eigen::Index>(c));
+  }
+  return q;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> export_int8_blob(const Parameters<float>& p, const MinMax& normalisation,
                                            const BlobProvenance& provenance, const FixedFormats& formats,
+                                           const Calibration& calibration,
                                            const std::vector<std::array<float, nn::kInputs>>& test_inputs) {
   const NetShape& s = p.shape();
   const nn::ModelDims dims{static_cast<std::uint32_t>(s.layers), static_cast<std::uint32_t>(s.units)};
   BlobWriter w({nn::blob::Scheme::int8_rows, dims, formats.input_headroom_log2, 0.0f, provenance}, normalisation,
                test_inputs);
   const std::size_t H = s.units;
+  // Layer-0 inputs arrive divided by 2^k: their weights carry the factor.
   const double input_gain = std::ldexp(1.0, static_cast<int>(formats.input_headroom_log2));
-  std::vector<double> row;
   for (std::size_t l = 0; l < s.layers; ++l) {
     const nn::blob::LayerLayout& at = w.layout().layers[l];
-    const std::size_t in = s.layer_inputs(l), columns = in + H;
+    const std::size_t in = s.layer_inputs(l);
+    const Eigen::VectorXd& means = calibration.mean_columns[l];
     w.put<std::uint32_t>(at.cell_frac_bits, 0, formats.cell_frac_bits[l]);
     for (std::size_t j = 0; j < H; ++j) {
+      const std::size_t block = j * nn::kGates * (in + H);
       for (std::size_t g = 0; g < nn::kGates; ++g) {
         const std::size_t blob_row = nn::blob::gate_row(j, g);
         const auto trained = static_cast<Eigen::Index>(g * H + j);
-        // Layer-0 inputs arrive divided by 2^k: their weights carry the factor.
-        row.clear();
-        for (std::size_t c = 0; c < in; ++c) row.push_back((l == 0 ? input_gain : 1.0) * p.wx(l)(trained, Eigen::Index(c)));
-        for (std::size_t c = 0; c < H; ++c) row.push_back(p.wh(l)(trained, Eigen::Index(c)));
-        double largest = 0.0;
-        for (const double v : row) largest = std::max(largest, std::abs(v));
-        const double scale = largest > 0.0 ? largest / fx::kWeightMax : 1.0;
-        for (std::size_t c = 0; c < columns; ++c) {
-          w.put(at.weights, j * nn::kGates * columns + fx::interleaved_offset(nn::kGates, g, c), quantise(row[c], scale));
+        std::vector<double> wx(in), wh(H);
+        for (std::size_t c = 0; c < in; ++c) wx[c] = p.wx(l)(trained, Eigen::Index(c));
+        for (std::size_t c = 0; c < H; ++c) wh[c] = p.wh(l)(trained, Eigen::Index(c));
+        const QuantisedPart x = quantise_part(wx, l == 0 ? input_gain : 1.0, means, 0);
+        const QuantisedPart h = quantise_part(wh, 1.0, means, static_cast<Eigen::Index>(in));
+        for (std::size_t c = 0; c < in; ++c) w.put(at.weights, block + fx::interleaved_offset(nn::kGates, g, c), x.codes[c]);
+        for (std::size_t c = 0; c < H; ++c) {
+          w.put(at.weights, block + nn::kGates * in + fx::interleaved_offset(nn::kGates, g, c), h.codes[c]);
         }
         // acc · scale / 2^15 is the pre-activation; in Q3.12 that is acc · scale / 8.
-        const RowMultiplier m = to_multiplier(scale / 8.0);
-        w.put(at.multiplier, blob_row, m.multiplier);
-        w.put(at.shift, blob_row, m.shift);
-        const double bias_q12 = std::round(std::ldexp(static_cast<double>(p.b(l)(trained)), fx::kGateFracBits));
-        w.put(at.bias, blob_row, static_cast<std::int32_t>(std::clamp(bias_q12, -2147483648.0, 2147483647.0)));
+        const RowMultiplier mx = to_multiplier(x.scale / 8.0), mh = to_multiplier(h.scale / 8.0);
+        w.put(at.multiplier_x, blob_row, mx.multiplier);
+        w.put(at.shift_x, blob_row, mx.shift);
+        w.put(at.multiplier_h, blob_row, mh.multiplier);
+        w.put(at.shift_h, blob_row, mh.shift);
+        const double bias = static_cast<double>(p.b(l)(trained)) + x.mean_error + h.mean_error;
+        const double bias_q12 = std::round(std::ldexp(bias, fx::kGateFracBits));
+        if (std::abs(bias_q12) > fx::kMaxBiasQ12) {
+          throw std::invalid_argument(
+              fmt::format("a gate bias of {} is beyond the format's ±4096: the model diverged; retrain it", bias));
+        }
+        w.put(at.bias, blob_row, static_cast<std::int32_t>(bias_q12));
       }
     }
   }

@@ -144,8 +144,8 @@ TEST_F(Blob, BadFixedPointFormatsAreRefused) {
   const nn::blob::Layout at = nn::blob::layout({2, 8}, nn::blob::Scheme::int8_rows, 4);
   expect_field(refusal(int8_bytes, set<std::uint32_t>(at.layers[0].cell_frac_bits, 20)),
                nn::blob::Field::cell_frac_bits, "of layer 1 is 20, outside 8..15");
-  expect_field(refusal(int8_bytes, set<std::uint8_t>(at.layers[1].shift + 5, 12)), nn::blob::Field::row_shift,
-               "is 12, outside 31..62");
+  expect_field(refusal(int8_bytes, set<std::uint8_t>(at.layers[1].shift_h + 5, 12)), nn::blob::Field::row_shift,
+               "is 12, outside 33..62");
   expect_field(refusal(int8_bytes, set<std::int8_t>(at.layers[1].weights + 9, -128)), nn::blob::Field::gate_weights,
                "is -128, outside -127..127");
   expect_field(refusal(int8_bytes, set<std::uint32_t>(h::kInputHeadroomLog2, 9)), nn::blob::Field::input_headroom,

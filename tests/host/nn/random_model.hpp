@@ -67,8 +67,9 @@ inline std::vector<std::uint8_t> float_blob(const Parameters<float>& p, const st
 }
 
 inline std::vector<std::uint8_t> int8_blob(const Parameters<float>& p, const std::vector<Sequence>& calibration) {
-  const FixedFormats formats = choose_formats(calibrate(p, normalise(calibration, ranges())));
-  return export_int8_blob(p, ranges(), {0x1234, 7, 42, 0.01f, "test"}, formats, first_inputs(calibration.front(), 4));
+  const Calibration c = calibrate(p, normalise(calibration, ranges()));
+  return export_int8_blob(p, ranges(), {0x1234, 7, 42, 0.01f, "test"}, choose_formats(c), c,
+                          first_inputs(calibration.front(), 4));
 }
 
 }  // namespace turner::nn_host::test_models

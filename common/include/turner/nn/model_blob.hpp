@@ -54,9 +54,11 @@ struct LayerView {
   PackedArray<float> weights;     // float32: 4H × cols, rows unit by unit
   std::uint32_t cell_frac_bits = 0;         // int8: F of the Q(15−F).F cell state
   PackedArray<std::int32_t> bias_q12;       // int8
-  PackedArray<std::int32_t> multiplier;     // int8
-  PackedArray<std::uint8_t> shift;          // int8
-  const std::int8_t* weights_q = nullptr;   // int8, interleaved (int8_rows.hpp)
+  PackedArray<std::int32_t> multiplier_x;   // int8: the W_x part of each row
+  PackedArray<std::uint8_t> shift_x;
+  PackedArray<std::int32_t> multiplier_h;   // int8: the W_h part
+  PackedArray<std::uint8_t> shift_h;
+  const std::int8_t* weights_q = nullptr;   // int8, per unit W_x then W_h rows, interleaved
 };
 
 struct OutputView {

@@ -8,7 +8,8 @@
 //   normalisation     min-max of the 24 inputs and 42 outputs (Sec. V-A), f32
 //   per LSTM layer    float32:  bias f32[4H], W f32[4H × cols]
 //                     int8:     cell-state fraction bits u32, bias Q3.12 i32[4H],
-//                               row multiplier i32[4H], row shift u8[4H], W i8[4H × cols]
+//                               row multiplier and shift of the W_x part i32[4H], u8[4H],
+//                               the same of the W_h part, W i8[4H × cols]
 //   output layer      float32:  bias f32[42], W f32[42 × H]
 //                     int8:     scale f32[42], bias f32[42], W i8[42 × H]
 //   self-test         inputs f32[steps × 24], expected outputs f32[steps × 42]
@@ -16,7 +17,10 @@
 //
 // Gate rows are stored unit by unit (i_j, f_j, g_j, o_j), so that one unit's four rows are
 // adjacent: the step can be sliced by units and the cell update done per unit. Columns are
-// [x | h_{t−1}]. int8 rows are interleaved as int8_rows.hpp describes.
+// [x | h_{t−1}]. int8 rows have one scale for their W_x part and one for their W_h part
+// (inputs and recurrent weights differ in size, and one shared scale would cost the
+// smaller part its resolution); a unit's int8 block is its four W_x rows, then its four W_h
+// rows, each interleaved as int8_rows.hpp describes.
 #pragma once
 
 #include <array>
@@ -62,8 +66,10 @@ inline constexpr std::size_t kSize = kSource + kSourceChars;
 struct LayerLayout {
   std::size_t cell_frac_bits = 0;  // int8 only
   std::size_t bias = 0;
-  std::size_t multiplier = 0;  // int8 only
-  std::size_t shift = 0;       // int8 only
+  std::size_t multiplier_x = 0;  // int8 only
+  std::size_t shift_x = 0;       // int8 only
+  std::size_t multiplier_h = 0;  // int8 only
+  std::size_t shift_h = 0;       // int8 only
   std::size_t weights = 0;
 };
 
@@ -103,8 +109,10 @@ constexpr Layout layout(const ModelDims& dims, Scheme scheme, std::uint32_t test
     if (int8) layer.cell_frac_bits = take(4);
     layer.bias = take(4 * dims.gate_rows());
     if (int8) {
-      layer.multiplier = take(4 * dims.gate_rows());
-      layer.shift = take(dims.gate_rows());
+      layer.multiplier_x = take(4 * dims.gate_rows());
+      layer.shift_x = take(dims.gate_rows());
+      layer.multiplier_h = take(4 * dims.gate_rows());
+      layer.shift_h = take(dims.gate_rows());
     }
     layer.weights = take((int8 ? 1 : 4) * dims.layer_weights(k));
   }

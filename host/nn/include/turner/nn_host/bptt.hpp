@@ -40,8 +40,11 @@ class Bptt {
 
   // ŷ of the last forward(): outputs × (steps · B).
   [[nodiscard]] const Matrix& predictions() const { return y_; }
-  // c of layer l in the last forward(): H × (steps + 1) · B, for quantiser calibration.
+  // c and h of layer l in the last forward(): H × (steps + 1) · B, column block 0 the
+  // initial state; and the layer-0 inputs as used, inputs × steps · B. For calibration.
   [[nodiscard]] const Matrix& cells(std::size_t layer) const { return c_[layer]; }
+  [[nodiscard]] const Matrix& hidden(std::size_t layer) const { return h_[layer]; }
+  [[nodiscard]] const Matrix& inputs() const { return x0_; }
 
  private:
   void flush_weight_gradients(const Parameters<S>& p, const Batch<S>& batch, std::size_t first_step,

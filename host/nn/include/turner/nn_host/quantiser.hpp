@@ -4,8 +4,10 @@
 //   layer-0 inputs   Q15 of x / 2^k, k the smallest ≥ 1 with |x| < 2^k on the training data
 //                    (at least a 2× margin beyond the training range before saturating)
 //   cell state       F = 15 − (integer bits for 1.25 × the largest |c| seen)
-//   gate rows        one scale per row of [W_x | W_h]: max |w| / 127, symmetric int8
-//   output rows      the same, dequantised to float by the row scale
+//   gate rows        one scale for each row's W_x part and one for its W_h part:
+//                    max |w| / 127, symmetric int8; the bias absorbs the mean error the
+//                    rounding causes on the calibration data (Σ (w − ŵ) · mean input)
+//   output rows      one scale per row, dequantised to float
 #pragma once
 
 #include <array>
@@ -19,8 +21,9 @@
 namespace turner::nn_host {
 
 struct Calibration {
-  float max_abs_input = 0.0f;       // normalised layer-0 inputs
-  std::vector<float> max_abs_cell;  // per layer
+  float max_abs_input = 0.0f;                 // normalised layer-0 inputs
+  std::vector<float> max_abs_cell;            // per layer
+  std::vector<Eigen::VectorXd> mean_columns;  // per layer: mean of [x | h_{t−1}] over all steps
 };
 
 Calibration calibrate(const Parameters<float>& p, const std::vector<SequenceData>& training);
@@ -32,9 +35,11 @@ struct FixedFormats {
 
 FixedFormats choose_formats(const Calibration& calibration);
 
-// Throws std::invalid_argument if a row's weights are too large for the format (|w| ≥ 1016).
+// Throws std::invalid_argument if weights or biases are too large for the format (a row's
+// largest weight 254 or more, a bias beyond ±4096): signs of a diverged model.
 std::vector<std::uint8_t> export_int8_blob(const Parameters<float>& p, const MinMax& normalisation,
                                            const BlobProvenance& provenance, const FixedFormats& formats,
+                                           const Calibration& calibration,
                                            const std::vector<std::array<float, nn::kInputs>>& test_inputs);
 
 }  // namespace turner::nn_host
