@@ -2,6 +2,7 @@
 add_library(turner_common STATIC
   src/arm_model.cpp
   src/bilateral_controller.cpp
+  src/completion_time_detector.cpp
   src/controller_config.cpp
   src/crc32.cpp
   src/four_channel_law.cpp

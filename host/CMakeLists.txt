@@ -1,5 +1,6 @@
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # Debian's mujoco CMake package names include paths of packages it does not depend on
 # (libqhull_r), so the library is found directly.
@@ -9,6 +10,8 @@ add_library(turner_mujoco INTERFACE)
 target_link_libraries(turner_mujoco INTERFACE ${TURNER_MUJOCO_LIBRARY})
 target_include_directories(turner_mujoco SYSTEM INTERFACE ${TURNER_MUJOCO_INCLUDE})
 
+add_subdirectory(vision)
+add_subdirectory(dataset)
 add_subdirectory(nn)
 add_subdirectory(sim)
 add_subdirectory(sil)

@@ -24,7 +24,8 @@ add_library(turner_nn_host STATIC
   src/training_data.cpp
   src/training_run.cpp
 )
-target_include_directories(turner_nn_host PUBLIC include ${PROJECT_SOURCE_DIR}/host/dataset/include)
+target_include_directories(turner_nn_host PUBLIC include)
+target_link_libraries(turner_nn_host PUBLIC turner_dataset)
 target_link_libraries(turner_nn_host PUBLIC turner_common Eigen3::Eigen fmt::fmt Threads::Threads)
 turner_host_code(turner_nn_host)
 

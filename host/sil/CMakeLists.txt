@@ -1,5 +1,7 @@
 # The software-in-the-loop plant: the MuJoCo world, servos, operator, cameras and judges.
 add_library(turner_sil STATIC
+  src/cameras.cpp
+  src/demonstration.cpp
   src/kinematics.cpp
   src/mjcf.cpp
   src/operator.cpp
@@ -10,6 +12,7 @@ add_library(turner_sil STATIC
   src/world.cpp
 )
 target_include_directories(turner_sil PUBLIC include)
-find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(turner_sil PUBLIC turner_common turner_hal turner_firmware turner_mujoco PRIVATE fmt::fmt Eigen3::Eigen)
+find_library(TURNER_EGL_LIBRARY EGL REQUIRED)
+target_link_libraries(turner_sil PUBLIC turner_common turner_hal turner_firmware turner_mujoco turner_vision turner_dataset
+                      PRIVATE fmt::fmt Eigen3::Eigen ${TURNER_EGL_LIBRARY})
 turner_host_code(turner_sil)

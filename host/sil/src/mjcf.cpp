@@ -129,9 +129,10 @@ std::string object_geoms(const ObjectSpec& o) {
     return egg ? o.radius_m * (1.0 + 0.12 * std::sin(3 * a) + 0.06 * std::cos(5 * a + 1.0)) : o.radius_m;
   };
   std::string g;
-  const char* colour = o.kind == ObjectKind::pancake ? "0.62 0.42 0.12 1"
+  // Rendered under the scene's lights these fall inside the paper's HSV range (V < 180).
+  const char* colour = o.kind == ObjectKind::pancake ? "0.52 0.355 0.10 1"
                        : egg                          ? "0.97 0.97 0.94 1"
-                                                      : "0.45 0.27 0.09 1";
+                                                      : "0.42 0.26 0.07 1";
   for (int k = 0; k < kSegments; ++k) {
     const double a0 = 2 * std::numbers::pi * k / kSegments;
     const double a1 = 2 * std::numbers::pi * (k + 1) / kSegments;
@@ -167,7 +168,7 @@ std::string object_geoms(const ObjectSpec& o) {
           fmt::arg("x", r * std::cos(a)), fmt::arg("y", r * std::sin(a)), fmt::arg("z", visual_z), fmt::arg("a", a));
     }
     g += fmt::format(
-        R"(<geom type="ellipsoid" size="0.017 0.017 0.007" pos="0.004 -0.003 {z}" mass="0" contype="0" conaffinity="0" rgba="0.85 0.55 0.05 1"/>
+        R"(<geom type="ellipsoid" size="0.017 0.017 0.007" pos="0.004 -0.003 {z}" mass="0" contype="0" conaffinity="0" rgba="0.62 0.40 0.04 1"/>
 )",
         fmt::arg("z", visual_z + 0.002));
   } else {

@@ -154,10 +154,14 @@ PerJoint<double> Operator::torque(double t_s, const PerJoint<double>& q, const P
   const double w = hand_.natural_frequency_rad_s;
   PerJoint<double> tau{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
+    // A hand holds even the lightest joint with some stiffness of its own: the wrist that
+    // presses the turner onto the tray does not yield like the wrist's small inertia alone
+    // would suggest.
+    const double stiffness = std::max(expect.feel[i] * w * w, hand_.minimum_stiffness_Nm_rad);
+    const double damping = 2.0 * hand_.damping_ratio * std::sqrt(stiffness * expect.feel[i]);
     const double error = ref.q[i] - q[i];
     integral_[i] += error * dt;
-    tau[i] = expect.feel[i] * (w * w * (error + integral_[i] / hand_.correction_time_s) +
-                               2.0 * hand_.damping_ratio * w * (ref.qd[i] - qd[i])) +
+    tau[i] = stiffness * (error + integral_[i] / hand_.correction_time_s) + damping * (ref.qd[i] - qd[i]) +
              expect.feedforward[i];
   }
   return tau;

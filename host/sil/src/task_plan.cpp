@@ -38,7 +38,8 @@ const char* phase_name(TaskPhase p) {
   return "unknown";
 }
 
-BladeWaypoint TaskPlan::home() { return {HotPlate::kCenterX_m - 0.05, 0.0, HotPlate::kSurfaceZ_m + 0.06, 0.0, 0.15, 0.0}; }
+// Out of the plate camera's view, so that the start image shows the object alone.
+BladeWaypoint TaskPlan::home() { return {0.31, 0.0, HotPlate::kSurfaceZ_m + 0.08, 0.0, 0.15, 0.0}; }
 
 TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time_s_(style.put_time_s) {
   if (!on_plate(object, 0.045)) {
@@ -106,14 +107,24 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double carry_pitch = (1.0 - hurry) * 0.15 + hurry * style.lift_pitch_rad;
   const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, carry_z, azimuth,
                                  carry_pitch, 0.0};
-  constexpr double kPutPitch = -0.30;
+  constexpr double kPutPitch = -0.15;
   // Blade centre height at which the tip (half a blade ahead, pitched down) meets the tray.
   const double tip_drop = half_blade * std::sin(-kPutPitch);
-  const BladeWaypoint touch{above_tray.x_m, above_tray.y_m, tray_z + tip_drop + 0.0005 - 0.004, azimuth, kPutPitch, 0.0};
+  const BladeWaypoint touch{above_tray.x_m, above_tray.y_m, tray_z + tip_drop + 0.0005, azimuth, kPutPitch, 0.0};
+  // The hand brings the turner down and keeps moving into the tray at a steady speed, so that
+  // the tip and the object's edge meet the tray together, then presses on: aimed this far
+  // below the surface, the push is what θ2's reaction torque shows (Sec. V-A).
+  constexpr double kPutPress_m = 0.08;
+  constexpr double kPutSpeed_m_s = 0.20;
+  constexpr double kFinalApproach_m = 0.04;
+  BladeWaypoint near_tray = touch;
+  near_tray.z_m += kFinalApproach_m;
+  BladeWaypoint pressed = touch;
+  pressed.z_m -= kPutPress_m;
   const BladeWaypoint pulled{touch.x_m - 0.09 * ux, touch.y_m - 0.09 * uy, tray_z + 0.035, azimuth, -0.05, 0.0};
   const BladeWaypoint away{pulled.x_m, pulled.y_m, tray_z + 0.12, azimuth, 0.25, 0.0};
 
-  segments_.push_back({0.0, 0.0, home(), home(), false, TaskPhase::reach});
+  segments_.push_back({0.0, 0.0, home(), home(), false, TaskPhase::reach, Profile::min_jerk, 0.0});
   // Touching down is not hurried: at least a quarter second, however fast the task.
   const double touch_down = std::max(0.25, 0.3 * reach);
   add(reach - touch_down, hover, TaskPhase::reach);
@@ -121,15 +132,21 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   add(slide, under, TaskPhase::slide);
   add(lift, lifted, TaskPhase::lift);
   add(transport, above_tray, TaskPhase::transport, true);
-  add(descend, touch, TaskPhase::put);
-  add(0.25, touch, TaskPhase::put);  // press: the θ2 reaction torque rises past its threshold
+  const double final_approach_s = kFinalApproach_m / kPutSpeed_m_s;
+  const double descend_s = std::max(0.15, descend - final_approach_s);
+  const double descend_drop = above_tray.z_m - near_tray.z_m;
+  add(descend_s, near_tray, TaskPhase::put, false, Profile::arrive_moving,
+      kPutSpeed_m_s * descend_s / std::max(descend_drop, 1e-3));
+  add((kFinalApproach_m + kPutPress_m) / kPutSpeed_m_s, pressed, TaskPhase::put, false, Profile::steady);
+  add(0.3, pressed, TaskPhase::put);
   add(0.6, pulled, TaskPhase::retreat);
   add(0.6, away, TaskPhase::retreat);
 }
 
-void TaskPlan::add(double duration_s, const BladeWaypoint& to, TaskPhase phase, bool around_base) {
+void TaskPlan::add(double duration_s, const BladeWaypoint& to, TaskPhase phase, bool around_base, Profile profile,
+                   double end_rate) {
   const Segment& last = segments_.back();
-  segments_.push_back({last.end_s, last.end_s + duration_s, last.to, to, around_base, phase});
+  segments_.push_back({last.end_s, last.end_s + duration_s, last.to, to, around_base, phase, profile, end_rate});
 }
 
 BladeWaypoint TaskPlan::at(double t_s) const {
@@ -141,7 +158,15 @@ BladeWaypoint TaskPlan::at(double t_s) const {
     }
   }
   const double length = seg->end_s - seg->start_s;
-  const double s = length > 0.0 ? min_jerk((t_s - seg->start_s) / length) : 1.0;
+  const double u = length > 0.0 ? std::clamp((t_s - seg->start_s) / length, 0.0, 1.0) : 1.0;
+  double s = u;
+  if (seg->profile == Profile::min_jerk) {
+    s = min_jerk(u);
+  } else if (seg->profile == Profile::arrive_moving) {
+    // Cubic from rest to the end rate r: s = (r − 2)u³ + (3 − r)u².
+    const double r = seg->end_rate;
+    s = (r - 2.0) * u * u * u + (3.0 - r) * u * u;
+  }
   BladeWaypoint w{};
   if (seg->around_base) {
     const double r0 = std::hypot(seg->from.x_m, seg->from.y_m);

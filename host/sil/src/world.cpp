@@ -55,6 +55,8 @@ World::World(const ObjectSpec& object) : object_(object), model_(load(world_mjcf
   object_body_ = require_id(model_, mjOBJ_BODY, mjcf_names::kObjectBody);
   tray_body_ = require_id(model_, mjOBJ_BODY, mjcf_names::kTrayBody);
   blade_site_ = require_id(model_, mjOBJ_SITE, mjcf_names::kBladeSite);
+  blade_body_ = model_->site_bodyid[blade_site_];
+  mj_forward(model_, data_);  // positions of everything, cameras included, are valid from the start
 }
 
 World::~World() {
@@ -123,17 +125,19 @@ ObjectPose World::object_pose() const {
   return {q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
 }
 
-bool World::object_touches_tray() const {
+bool World::touching(int body_a, int body_b) const {
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
     const int b1 = model_->geom_bodyid[con.geom1];
     const int b2 = model_->geom_bodyid[con.geom2];
-    if ((b1 == object_body_ && b2 == tray_body_) || (b2 == object_body_ && b1 == tray_body_)) {
-      if (con.dist <= 0.0) return true;
-    }
+    if (((b1 == body_a && b2 == body_b) || (b2 == body_a && b1 == body_b)) && con.dist <= 0.0) return true;
   }
   return false;
 }
+
+bool World::object_touches_tray() const { return touching(object_body_, tray_body_); }
+
+bool World::turner_touches_tray() const { return touching(blade_body_, tray_body_); }
 
 bool World::object_rests_on_tray() const {
   bool on_tray = false;

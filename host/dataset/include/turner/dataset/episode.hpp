@@ -6,10 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "turner/control/arm_response.hpp"
+#include "turner/vision/image.hpp"
 
 namespace turner::dataset {
 
@@ -33,6 +35,17 @@ struct Episode {
   double measured_completion_time_s = -1;  // t_f from the θ2 reaction torque (Sec. V-A); < 0 if not found
   std::vector<control::ArmResponse> leader;    // one entry per sample
   std::vector<control::ArmResponse> follower;  // same length as leader
+  vision::Image start_image;  // the camera above the plate before the trial
+  vision::Image end_image;    // the camera above the tray after it
+
+  // What only a simulation knows, kept to check the measurements against.
+  struct Truth {
+    double x_m = 0.0;  // where the object really started
+    double y_m = 0.0;
+    double object_tray_contact_s = -1.0;  // first contact of the object with the tray; < 0 if none
+    bool object_on_tray = false;          // at rest on the tray at the end
+  };
+  std::optional<Truth> truth;
 };
 
 }  // namespace turner::dataset

@@ -33,7 +33,7 @@ struct Turner {
   static constexpr double kMount_rad = -1.3;
   static constexpr double kHandleLength_m = 0.140;
   static constexpr double kCrank_rad = -0.436;     // 25°, toward the hand's −x
-  static constexpr double kBladeLength_m = 0.100;
+  static constexpr double kBladeLength_m = 0.085;  // shorter than a pancake: it overhangs the tip
   static constexpr double kBladeHalfWidth_m = 0.045;
   static constexpr double kBladeThickness_m = 0.001;
   static constexpr double kMass_kg = 0.060;

@@ -64,6 +64,7 @@ struct HandImpedance {
   // A person notices a position error that persists and leans against it: an integral
   // action with this time constant (the load of the turner on the wrist, say).
   double correction_time_s = 0.25;
+  double minimum_stiffness_Nm_rad = 15;
 };
 
 class Operator {

@@ -51,6 +51,7 @@ class World {
   // Ground truth for the paper's measurements: whether the object touches the tray now, and
   // whether it rests on it (supported by the tray alone, nearly still).
   [[nodiscard]] bool object_touches_tray() const;
+  [[nodiscard]] bool turner_touches_tray() const;
   [[nodiscard]] bool object_rests_on_tray() const;
 
   // Position and orientation (3×3, row-major, columns = blade length, width, normal) of the
@@ -65,6 +66,8 @@ class World {
   mjData_* data() const { return data_; }
 
  private:
+  [[nodiscard]] bool touching(int body_a, int body_b) const;
+
   ObjectSpec object_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
@@ -75,6 +78,7 @@ class World {
   int object_body_ = 0;
   int tray_body_ = 0;
   int blade_site_ = 0;
+  int blade_body_ = 0;
 };
 
 }  // namespace turner::sil

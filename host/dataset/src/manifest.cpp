@@ -1,0 +1,110 @@
+#include "turner/dataset/manifest.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace turner::dataset {
+
+const char* split_name(Split s) { return s == Split::train ? "train" : "validation"; }
+
+namespace {
+
+template <typename T>
+T field(const nlohmann::json& j, const char* name, std::size_t index) {
+  if (!j.contains(name)) {
+    throw std::runtime_error("manifest entry " + std::to_string(index) + " has no '" + name + "'");
+  }
+  try {
+    return j.at(name).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error("manifest entry " + std::to_string(index) + ": '" + name + "' has the wrong type");
+  }
+}
+
+}  // namespace
+
+Manifest Manifest::load(const std::filesystem::path& folder) {
+  const std::filesystem::path path = folder / kFileName;
+  Manifest m;
+  if (!std::filesystem::exists(path)) return m;
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + " is not valid JSON: " + e.what());
+  }
+  if (j.value("format", "") != "turner-dataset") throw std::runtime_error(path.string() + " is not a turner dataset manifest");
+  if (j.value("format_version", 0) != kFormatVersion) {
+    throw std::runtime_error(path.string() + " has format_version " + std::to_string(j.value("format_version", 0)) +
+                             "; this turner reads version " + std::to_string(kFormatVersion));
+  }
+  std::size_t index = 0;
+  for (const nlohmann::json& e : j.at("episodes")) {
+    ManifestEntry entry;
+    entry.id = field<std::string>(e, "id", index);
+    entry.file = field<std::string>(e, "file", index);
+    const std::string split = field<std::string>(e, "split", index);
+    if (split != "train" && split != "validation") {
+      throw std::runtime_error("manifest entry " + entry.id + ": split must be train or validation, not '" + split + "'");
+    }
+    entry.split = split == "train" ? Split::train : Split::validation;
+    entry.source = field<std::string>(e, "source", index);
+    entry.object = field<std::string>(e, "object", index);
+    entry.mass_kg = field<double>(e, "mass_kg", index);
+    entry.position = field<std::string>(e, "position", index);
+    entry.command_x_m = field<double>(e, "command_x_m", index);
+    entry.command_y_m = field<double>(e, "command_y_m", index);
+    entry.command_T_s = field<double>(e, "command_T_s", index);
+    entry.success = field<bool>(e, "success", index);
+    entry.completion_time_s = field<double>(e, "completion_time_s", index);
+    entry.round = field<int>(e, "round", index);
+    m.entries_.push_back(entry);
+    ++index;
+  }
+  return m;
+}
+
+void Manifest::save(const std::filesystem::path& folder) const {
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const ManifestEntry& e : entries_) {
+    episodes.push_back({{"id", e.id},
+                        {"file", e.file},
+                        {"split", split_name(e.split)},
+                        {"source", e.source},
+                        {"object", e.object},
+                        {"mass_kg", e.mass_kg},
+                        {"position", e.position},
+                        {"command_x_m", e.command_x_m},
+                        {"command_y_m", e.command_y_m},
+                        {"command_T_s", e.command_T_s},
+                        {"success", e.success},
+                        {"completion_time_s", e.completion_time_s},
+                        {"round", e.round}});
+  }
+  const nlohmann::json j = {{"format", "turner-dataset"}, {"format_version", kFormatVersion}, {"episodes", episodes}};
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path path = folder / kFileName;
+  std::filesystem::path temporary = path;
+  temporary += ".partial";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": is the folder writable?");
+    out << j.dump(1) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": disk full?");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+void Manifest::add(const ManifestEntry& entry) {
+  for (ManifestEntry& e : entries_) {
+    if (e.id == entry.id) {
+      e = entry;
+      return;
+    }
+  }
+  entries_.push_back(entry);
+}
+
+}  // namespace turner::dataset

@@ -1,0 +1,79 @@
+// A demonstration in the SIL world, as the paper collects one (Sec. IV-A, V-A): the object is
+// placed, the plate camera takes the start image, the operator scoops, carries and puts it
+// under four-channel bilateral control run by the firmware's teleoperation loop, the tray
+// camera takes the end image, and the paper's measurements label the episode: success from
+// the end image, (x, y) from the start image, t_f from θ2's reaction torque.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "turner/control/bilateral_controller.hpp"
+#include "turner/dataset/episode.hpp"
+#include "turner/sil/cameras.hpp"
+#include "turner/sil/kinematics.hpp"
+#include "turner/sil/operator.hpp"
+#include "turner/sil/scene.hpp"
+#include "turner/sil/world.hpp"
+#include "turner/task/completion_time_detector.hpp"
+#include "turner/vision/hsv_mask.hpp"
+#include "turner/vision/plate_calibration.hpp"
+
+namespace turner::sil {
+
+struct DemonstrationSpec {
+  std::string id;
+  ObjectSpec object;
+  PlanarPosition position;  // where the object really lies
+  double object_yaw_rad = 0.0;
+  double commanded_T_s = 8.0;
+  std::uint64_t seed = 0;
+  // Replaces the operator's own plan by a recorded leader motion, time-scaled: the
+  // "same path, replayed faster" of a time-compressed demonstration.
+  const JointTrajectory* replay = nullptr;
+};
+
+// How a human varies from trial to trial (timing as the paper measured for its operators:
+// 0.17 s mean error, variance 0.46 s² at 4, 8 and 12 s; placement by a few millimetres).
+OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng);
+
+// The success rule on the tray image: 500 pixels of the paper's colour inside the tray,
+// which at the 640×480 tray camera is 1.8 cm² of object on the tray (0.6 mm per pixel).
+inline constexpr int kSuccessPixels = 500;
+// The completion-time detector for these arms: pressing down on the tray makes θ2's reaction
+// torque negative in the servos' angle convention; the tray lies at θ1 < −0.45 rad.
+task::CompletionTimeParameters sil_completion_time_parameters();
+
+class SilSession {
+ public:
+  // Builds the world for the object and calibrates the plate camera. Throws on a missing
+  // EGL stack (the message names the packages) or an unknown object.
+  explicit SilSession(const ObjectSpec& object, bool with_cameras = true);
+
+  dataset::Episode demonstrate(const DemonstrationSpec& spec);
+
+  [[nodiscard]] World& world() { return *world_; }
+  [[nodiscard]] const control::ControllerConfig& controller_config() const { return config_; }
+  [[nodiscard]] const vision::PlateCalibration& calibration() const { return calibration_; }
+  [[nodiscard]] const BladeKinematics& kinematics() const { return *kinematics_; }
+
+  // The plate image's object centroid in plate coordinates; nothing when no object is seen.
+  [[nodiscard]] std::optional<PlanarPosition> locate(const vision::Image& plate_image) const;
+  [[nodiscard]] bool judge_success(const vision::Image& tray_image) const;
+
+ private:
+  void calibrate_plate_camera();
+  void settle(double seconds);
+
+  std::unique_ptr<World> world_;
+  std::unique_ptr<BladeKinematics> kinematics_;
+  std::unique_ptr<Cameras> cameras_;
+  control::ControllerConfig config_;
+  std::unique_ptr<control::BilateralController> controller_;
+  vision::PlateCalibration calibration_;
+  vision::Region tray_region_{};
+};
+
+}  // namespace turner::sil

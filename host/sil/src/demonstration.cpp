@@ -1,0 +1,165 @@
+#include "turner/sil/demonstration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "turner/firmware/teleop_loop.hpp"
+#include "turner/sil/sil_config.hpp"
+#include "turner/sil/sil_joint_bus.hpp"
+#include "turner/sil/task_plan.hpp"
+
+namespace turner::sil {
+namespace {
+
+constexpr double kPeriod_s = 0.002;
+// After the plan ends the arms rest a moment so that the object settles before the end image.
+constexpr double kSettle_s = 0.6;
+
+}  // namespace
+
+OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  OperatorStyle s;
+  // The put lands at T·(1 + 0.021 + 0.078·z): over T = 4, 8, 12 s that is a mean error of
+  // 0.17 s and a variance of 0.46 s², the paper's figures for its human demonstrators.
+  s.put_time_s = std::clamp(commanded_T_s * (1.0 + 0.021 + 0.078 * normal(rng)), TaskPlan::kMinPutTime_s,
+                            TaskPlan::kMaxPutTime_s);
+  s.placement_dx_m = 0.003 * normal(rng);
+  s.placement_dy_m = 0.003 * normal(rng);
+  s.lift_height_m = 0.08 + 0.008 * normal(rng);
+  s.lift_pitch_rad = 0.25 + 0.03 * normal(rng);
+  for (double& j : s.phase_jitter) j = std::clamp(0.08 * normal(rng), -0.2, 0.2);
+  return s;
+}
+
+task::CompletionTimeParameters sil_completion_time_parameters() {
+  task::CompletionTimeParameters p;
+  p.press_sign = -1.0f;
+  p.put_theta1_rad = -0.45f;
+  return p;
+}
+
+SilSession::SilSession(const ObjectSpec& object, bool with_cameras)
+    : world_(std::make_unique<World>(object)),
+      kinematics_(std::make_unique<BladeKinematics>(world_->model())),
+      config_(sil_controller_config(*world_)),
+      controller_(std::make_unique<control::BilateralController>()) {
+  if (const auto error = controller_->configure(config_)) {
+    char text[128];
+    control::describe(*error, text);
+    throw std::runtime_error(std::string("SIL controller configuration refused: ") + text);
+  }
+  if (with_cameras) {
+    cameras_ = std::make_unique<Cameras>(*world_);
+    tray_region_ = cameras_->tray_region(*world_);
+    calibrate_plate_camera();
+  }
+}
+
+void SilSession::settle(double seconds) {
+  const int steps = static_cast<int>(seconds / World::kTimestep_s);
+  for (int s = 0; s < steps; ++s) world_->step(PerJoint<double>{}, PerJoint<double>{}, PerJoint<double>{});
+}
+
+// The object at sixteen known positions over the plate, the arm out of the way.
+void SilSession::calibrate_plate_camera() {
+  const PerJoint<double> away{0.0, -0.2, 0.0, -2.1, 0.0, -0.7, 0.0, kGripperClosed_rad};
+  const auto start = kinematics_->inverse(blade_pose({TaskPlan::home().x_m, TaskPlan::home().y_m, TaskPlan::home().z_m},
+                                                      0.0, TaskPlan::home().pitch_rad, 0.0),
+                                          away);
+  std::vector<vision::PixelPoint> pixels;
+  std::vector<vision::PlanePoint> positions;
+  for (const double dx : {-0.075, -0.025, 0.025, 0.075}) {
+    for (const double dy : {-0.075, -0.025, 0.025, 0.075}) {
+      const PlanarPosition p{kGridCenterX_m + dx, kGridCenterY_m + dy};
+      world_->reset(start.value_or(away), start.value_or(away), p, 0.0);
+      const vision::Mask mask = vision::binarise(cameras_->capture(*world_, CameraView::plate), vision::HsvRange{});
+      if (mask.count == 0) continue;
+      pixels.push_back({mask.cx, mask.cy});
+      positions.push_back({p.x_m, p.y_m});
+    }
+  }
+  calibration_ = vision::PlateCalibration::fit(pixels, positions);
+}
+
+std::optional<PlanarPosition> SilSession::locate(const vision::Image& plate_image) const {
+  const vision::Mask mask = vision::binarise(plate_image, vision::HsvRange{});
+  if (mask.count == 0) return std::nullopt;
+  const vision::PlanePoint p = calibration_.to_plane({mask.cx, mask.cy});
+  return PlanarPosition{p.x, p.y};
+}
+
+bool SilSession::judge_success(const vision::Image& tray_image) const {
+  return vision::binarise(tray_image, vision::HsvRange{}, tray_region_).count >= kSuccessPixels;
+}
+
+dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
+  if (spec.object.kind != world_->object().kind || spec.object.mass_kg != world_->object().mass_kg) {
+    throw std::invalid_argument("demonstration " + spec.id + " asks for another object than this session's");
+  }
+  std::mt19937_64 rng(spec.seed);
+  const OperatorStyle style = human_style(spec.commanded_T_s, rng);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double tilt_gain = 1.0 + 0.1 * normal(rng);
+  HandImpedance hand;
+  hand.natural_frequency_rad_s = 12.0 + 1.0 * normal(rng);
+
+  // The operator aims at the object where they see it.
+  const TaskPlan plan(spec.position, style);
+  JointTrajectory motion = spec.replay != nullptr ? *spec.replay : plan_joint_motion(plan, *kinematics_, tilt_gain);
+  Operator human(motion, OperatorModel(motion, *kinematics_, config_), hand);
+
+  world_->reset(motion.start(), motion.start(), spec.position, spec.object_yaw_rad);
+  dataset::Episode e;
+  e.id = spec.id;
+  e.source = dataset::EpisodeSource::demonstration;
+  e.object = std::string(object_name(spec.object.kind));
+  e.mass_kg = spec.object.mass_kg;
+  e.seed = spec.seed;
+  e.rate_hz = 1.0 / kPeriod_s;
+  e.command.completion_time_s = spec.commanded_T_s;
+  e.command.x_m = spec.position.x_m;
+  e.command.y_m = spec.position.y_m;
+  if (cameras_) {
+    e.start_image = cameras_->capture(*world_, CameraView::plate);
+    if (const auto seen = locate(e.start_image)) {
+      e.command.x_m = seen->x_m;
+      e.command.y_m = seen->y_m;
+    }
+  }
+
+  SilJointBus bus(*world_, crane_x7_servos());
+  firmware::TeleopLoop loop(bus, *controller_);
+  if (!loop.start()) throw std::runtime_error("demonstration " + spec.id + ": the arms did not report their angles");
+  task::CompletionTimeDetector detector(sil_completion_time_parameters());
+  dataset::Episode::Truth truth{spec.position.x_m, spec.position.y_m, -1.0, false};
+  const double duration = motion.duration_s() + kSettle_s;
+  const auto ticks = static_cast<std::size_t>(std::ceil(duration / kPeriod_s));
+  e.leader.reserve(ticks);
+  e.follower.reserve(ticks);
+  for (std::size_t k = 0; k < ticks; ++k) {
+    const double t = static_cast<double>(k) * kPeriod_s;
+    loop.tick();
+    const control::BilateralStep& step = loop.step();
+    e.leader.push_back(step.leader.response);
+    e.follower.push_back(step.follower.response);
+    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)], step.follower.response.tau[joint(2)]);
+    bus.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
+      return human.torque(time, q, qd);
+    });
+    if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray()) truth.object_tray_contact_s = world_->time();
+  }
+  truth.object_on_tray = world_->object_rests_on_tray();
+  e.truth = truth;
+  e.measured_completion_time_s = detector.completion_time() ? static_cast<double>(*detector.completion_time()) : -1.0;
+  if (cameras_) {
+    e.end_image = cameras_->capture(*world_, CameraView::tray);
+    e.success = judge_success(e.end_image);
+  } else {
+    e.success = truth.object_on_tray;
+  }
+  return e;
+}
+
+}  // namespace turner::sil
