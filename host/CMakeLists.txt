@@ -18,12 +18,15 @@ add_subdirectory(sil)
 
 add_executable(turner
   turner/demonstration_source.cpp
+  turner/episode_plots.cpp
   turner/main.cpp
   turner/model_command.cpp
   turner/prediction_report.cpp
+  turner/progress.cpp
   turner/quantize_command.cpp
+  turner/sil_commands.cpp
   turner/teleop_rig_command.cpp
   turner/train_command.cpp
 )
-target_link_libraries(turner PRIVATE turner_sim turner_nn_host CLI11::CLI11 fmt::fmt)
+target_link_libraries(turner PRIVATE turner_sim turner_sil turner_nn_host CLI11::CLI11 fmt::fmt)
 turner_host_code(turner)

@@ -2,12 +2,14 @@
 add_library(turner_sil STATIC
   src/cameras.cpp
   src/demonstration.cpp
+  src/demonstration_set.cpp
   src/kinematics.cpp
   src/mjcf.cpp
   src/operator.cpp
   src/scene.cpp
   src/servo.cpp
   src/sil_config.cpp
+  src/survey.cpp
   src/task_plan.cpp
   src/world.cpp
 )

@@ -7,6 +7,7 @@
 
 #include "model_command.hpp"
 #include "quantize_command.hpp"
+#include "sil_commands.hpp"
 #include "teleop_rig_command.hpp"
 #include "train_command.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"turner: learning fast nonprehensile manipulation with bilateral control, on a CRANE-X7 pair"};
   app.require_subcommand(1);
   turner::cli::add_teleop_rig_command(app);
+  turner::cli::add_sil_commands(app);
   turner::cli::add_train_command(app);
   turner::cli::add_quantize_command(app);
   turner::cli::add_model_command(app);

@@ -1,5 +1,6 @@
 #include "turner/dataset/manifest.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -67,8 +68,13 @@ Manifest Manifest::load(const std::filesystem::path& folder) {
 }
 
 void Manifest::save(const std::filesystem::path& folder) const {
+  // In id order, so that the same episodes make the same file whatever order they came in.
+  std::vector<const ManifestEntry*> sorted;
+  for (const ManifestEntry& e : entries_) sorted.push_back(&e);
+  std::sort(sorted.begin(), sorted.end(), [](const ManifestEntry* a, const ManifestEntry* b) { return a->id < b->id; });
   nlohmann::json episodes = nlohmann::json::array();
-  for (const ManifestEntry& e : entries_) {
+  for (const ManifestEntry* entry : sorted) {
+    const ManifestEntry& e = *entry;
     episodes.push_back({{"id", e.id},
                         {"file", e.file},
                         {"split", split_name(e.split)},

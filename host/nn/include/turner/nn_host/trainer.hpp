@@ -24,10 +24,14 @@ struct TrainConfig {
   std::size_t layers = 2;
   std::size_t units = 64;
   std::size_t batch_size = 100;
-  double learning_rate = 1e-3;
+  double learning_rate = 3e-3;
   std::size_t max_epochs = 1000;
   std::size_t patience = 100;  // epochs without a better validation loss before stopping
-  double feedback = 1.0;       // α of the S2SM feedback (bptt.hpp)
+  // α of the S2SM feedback (bptt.hpp). Half and half by default: with α = 1 (the model's
+  // whole follower prediction fed back) training on the synthetic demonstrations stalls at
+  // the targets' variance (validation MSE ≈ 0.14 after 160 epochs, warm-up or not), with
+  // α = 0.5 it reaches 2.0e-3 in 300 (README, "Training the S2SM model").
+  double feedback = 0.5;
   // α rises linearly from 0 over these first epochs: the network first learns the one-step
   // prediction from recorded inputs, then comes to rely on its own. Started at full
   // feedback, an untrained network feeds itself noise and the loss stalls near the

@@ -1,0 +1,68 @@
+#include "turner/sil/survey.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "turner/sil/demonstration_set.hpp"
+
+namespace turner::sil {
+
+JointTrajectory leader_path(const dataset::Episode& episode, double time_scale) {
+  std::vector<PerJoint<double>> q;
+  q.reserve(episode.leader.size());
+  for (const control::ArmResponse& r : episode.leader) {
+    PerJoint<double> sample{};
+    for (std::size_t i = 0; i < kJointCount; ++i) sample[i] = r.theta[i];
+    q.push_back(sample);
+  }
+  return JointTrajectory(time_scale / episode.rate_hz, std::move(q));
+}
+
+std::vector<SurveyTrial> survey(const SurveyOptions& o, const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<DemonstrationCondition> conditions;
+  for (const GridPosition p : o.positions) {
+    for (const double T : o.times_s) {
+      for (const double m : o.masses_kg) {
+        for (int trial = 1; trial <= o.trials; ++trial) {
+          conditions.push_back({p, T, object_spec(ObjectKind::pancake, m), trial, dataset::Split::train});
+        }
+      }
+    }
+  }
+  std::vector<SurveyTrial> results(conditions.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  for_each_in_parallel(
+      conditions.size(), o.threads, true, [&](std::size_t i) -> const ObjectSpec& { return conditions[i].object; },
+      [&](std::size_t i, SilSession& session) {
+        const DemonstrationCondition& c = conditions[i];
+        DemonstrationSpec spec = to_spec(c, o.seed);
+        std::optional<JointTrajectory> replay;
+        if (o.replay_from_T_s) {
+          DemonstrationCondition slow = c;
+          slow.commanded_T_s = *o.replay_from_T_s;
+          const dataset::Episode recorded = session.demonstrate(to_spec(slow, o.seed));
+          replay = leader_path(recorded, c.commanded_T_s / *o.replay_from_T_s);
+          spec.replay = &*replay;
+          spec.id += fmt::format("-replayed-from-T{:g}", *o.replay_from_T_s);
+        }
+        const dataset::Episode e = session.demonstrate(spec);
+        results[i] = {c.position,
+                      c.commanded_T_s,
+                      c.object.mass_kg,
+                      c.trial,
+                      e.success,
+                      e.truth->object_on_tray,
+                      e.measured_completion_time_s,
+                      e.truth->object_tray_contact_s,
+                      std::hypot(e.command.x_m - e.truth->x_m, e.command.y_m - e.truth->y_m),
+                      o.replay_from_T_s};
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        if (progress) progress(++done, conditions.size());
+      });
+  return results;
+}
+
+}  // namespace turner::sil
