@@ -96,6 +96,8 @@ int main() {
   systick::start_free_running();
   fixed_size("the CMSIS-NN anchor's size", {2, 64});
   fixed_size("embedded default", nn::kEmbeddedDefault);
+  fixed_size("candidate", {3, 96});
+  fixed_size("candidate", {4, 128});
   fixed_size("the paper's size", {8, 200});
   if (bind(g_float, {2, 64}, nn::blob::Scheme::float32)) {
     line.append("float 2x64: ").append_uint(mean_step(g_float)).append(" instructions/step, blob ");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "turner/nn_host/bptt.hpp"
@@ -70,12 +71,19 @@ class GradientCheck : public ::testing::TestWithParam<double> {};
 
 TEST_P(GradientCheck, EveryParameterGroupMatchesFiniteDifferences) {
   const NetShape shape{.inputs = 5, .outputs = 6, .fed_back = 3, .layers = 3, .units = 4};
+  double worst = 0.0;
+  std::string worst_group;
   for (const GroupError& e : check(shape, GetParam())) {
     SCOPED_TRACE(e.name);
     EXPECT_GT(e.norm, 1e-6) << "the group's gradient vanishes, so the check would prove nothing";
     EXPECT_LT(e.relative, 1e-4);
-    RecordProperty(e.name, std::to_string(e.relative));
+    if (e.relative > worst) {
+      worst = e.relative;
+      worst_group = e.name;
+    }
   }
+  std::printf("feedback %.1f: largest relative error %.2e (%s) over %zu parameter groups\n", GetParam(), worst,
+              worst_group.c_str(), 3 * shape.layers + 2);
 }
 
 // Teacher forcing, a mix, and pure S2SM feedback.
