@@ -107,8 +107,11 @@ dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
 
   // The operator aims at the object where they see it.
   const TaskPlan plan(spec.position, style);
-  JointTrajectory motion = spec.replay != nullptr ? *spec.replay : plan_joint_motion(plan, *kinematics_, tilt_gain);
-  Operator human(motion, OperatorModel(motion, *kinematics_, config_), hand);
+  // The follower's motion as the operator means it, and the leader motion that produces it;
+  // a replay drives the leader along a recorded path as it is.
+  const JointTrajectory motion = spec.replay != nullptr ? *spec.replay : plan_joint_motion(plan, *kinematics_, tilt_gain);
+  const JointTrajectory leader = spec.replay != nullptr ? *spec.replay : leading_motion(plan, motion, config_.gains);
+  Operator human(leader, OperatorModel(motion, *kinematics_, config_), hand);
 
   world_->reset(motion.start(), motion.start(), spec.position, spec.object_yaw_rad);
   dataset::Episode e;

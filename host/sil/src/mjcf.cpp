@@ -34,7 +34,7 @@ std::array<Link, 7> arm_links() {
       {0.185, "0 -1 0", kAngleMin_rad[3], kAngleMax_rad[3], 0.222, 0.026, 0.121},
       {0.121, "0 0 1", kAngleMin_rad[4], kAngleMax_rad[4], 0.207, 0.024, 0.129},
       {0.129, "0 -1 0", kAngleMin_rad[5], kAngleMax_rad[5], 0.140, 0.022, 0.019},
-      {0.019, "0 0 1", kAngleMin_rad[6], kAngleMax_rad[6], 0.121, 0.020, 0.050},
+      {0.019, "0 0 1", kAngleMin_rad[6], kAngleMax_rad[6], 0.121, 0.024, 0.005},  // the hand: kept compact, so it clears the plate as the turner scoops
   }};
 }
 

@@ -22,6 +22,38 @@ std::array<double, 2> acceleration(const TaskPlan& plan, double t) {
   return {(a.x_m - 2 * b.x_m + c.x_m) / (h * h), (a.y_m - 2 * b.y_m + c.y_m) / (h * h)};
 }
 
+// max(x, 0) with the corner rounded over ±0.3 m/s²: a tilt that switches on with a kink
+// would jerk the wrist.
+double smooth_positive(double x) {
+  constexpr double kRounding = 0.3;
+  return 0.5 * (x + std::sqrt(x * x + kRounding * kRounding)) - 0.5 * kRounding;
+}
+
+// A Gaussian moving average (σ = 60 ms) over the plan's samples.
+std::vector<double> smoothed(const std::vector<double>& x) {
+  constexpr double kSigma_s = 0.06;
+  const int half = static_cast<int>(3.0 * kSigma_s / kPlanPeriod_s);
+  std::vector<double> weights(static_cast<std::size_t>(2 * half + 1));
+  for (int j = -half; j <= half; ++j) {
+    const double u = j * kPlanPeriod_s / kSigma_s;
+    weights[static_cast<std::size_t>(j + half)] = std::exp(-0.5 * u * u);
+  }
+  std::vector<double> out(x.size(), 0.0);
+  const auto n = static_cast<int>(x.size());
+  for (int k = 0; k < n; ++k) {
+    double sum = 0.0;
+    double norm = 0.0;
+    for (int j = -half; j <= half; ++j) {
+      if (k + j < 0 || k + j >= n) continue;
+      const double w = weights[static_cast<std::size_t>(j + half)];
+      sum += w * x[static_cast<std::size_t>(k + j)];
+      norm += w;
+    }
+    out[static_cast<std::size_t>(k)] = sum / norm;
+  }
+  return out;
+}
+
 }  // namespace
 
 JointTrajectory::JointTrajectory(double sample_period_s, std::vector<PerJoint<double>> q)
@@ -62,32 +94,42 @@ JointTrajectory::Sample JointTrajectory::at(double t_s) const {
 }
 
 JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain) {
+  const auto samples = static_cast<std::size_t>(std::ceil(plan.duration_s() / kPlanPeriod_s)) + 1;
+  // The tilt against inertia, first for every sample, then smoothed: a hand leans the turner
+  // gradually, and a tilt that follows the acceleration's corners would jerk the wrist.
+  std::vector<double> pitch(samples, 0.0);
+  std::vector<double> roll(samples, 0.0);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * kPlanPeriod_s;
+    const TaskPhase phase = plan.phase(t);
+    if (phase != TaskPhase::lift && phase != TaskPhase::transport && phase != TaskPhase::put) continue;
+    const BladeWaypoint w = plan.at(t);
+    // Lean the blade so that its normal lies along gravity minus the acceleration. Along the
+    // blade only against inertia toward the tip: toward the heel, the heel holds the object.
+    const auto a = acceleration(plan, t);
+    const double along = a[0] * std::cos(w.yaw_rad) + a[1] * std::sin(w.yaw_rad);
+    const double across = -a[0] * std::sin(w.yaw_rad) + a[1] * std::cos(w.yaw_rad);
+    pitch[k] = tilt_gain * std::atan(smooth_positive(-along) / kGravity);
+    roll[k] = -tilt_gain * std::atan(across / kGravity);
+  }
+  pitch = smoothed(pitch);
+  roll = smoothed(roll);
+
   // The arm's in-plane posture family (θ5 = θ7 = 0 when the blade points away from the base):
   // the warm start that keeps the wrist out of its flipped solutions.
   PerJoint<double> seed{0.0, -0.2, 0.0, -2.1, 0.0, 0.35, 0.0, kGripperClosed_rad};
   std::vector<PerJoint<double>> q;
-  const auto samples = static_cast<std::size_t>(std::ceil(plan.duration_s() / kPlanPeriod_s)) + 1;
   q.reserve(samples);
   for (std::size_t k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * kPlanPeriod_s;
     BladeWaypoint w = plan.at(t);
-    const TaskPhase phase = plan.phase(t);
-    if (phase == TaskPhase::lift || phase == TaskPhase::transport || phase == TaskPhase::put) {
-      // Lean the blade so that its normal lies along gravity minus the acceleration. Along the
-      // blade only against inertia toward the tip: toward the heel, the heel holds the object.
-      const auto a = acceleration(plan, t);
-      const double along = a[0] * std::cos(w.yaw_rad) + a[1] * std::sin(w.yaw_rad);
-      const double across = -a[0] * std::sin(w.yaw_rad) + a[1] * std::cos(w.yaw_rad);
-      // Sideways the blade is turned by θ5 and θ7 together, which are slow near the wrist's
-      // singular posture: the hand leans only half way, and friction does the rest.
-      w.pitch_rad += tilt_gain * std::atan(std::max(-along, 0.0) / kGravity);
-      w.roll_rad -= 0.5 * tilt_gain * std::atan(across / kGravity);
-    }
+    w.pitch_rad += pitch[k];
+    w.roll_rad += roll[k];
     const BladePose target = blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, w.pitch_rad, w.roll_rad);
     const auto solved = kinematics.inverse(target, seed);
     if (!solved) {
       throw std::runtime_error("the task plan leaves the follower's reach at t = " + std::to_string(t) + " s (" +
-                               phase_name(phase) + " phase, blade at " + std::to_string(w.x_m) + ", " +
+                               phase_name(plan.phase(t)) + " phase, blade at " + std::to_string(w.x_m) + ", " +
                                std::to_string(w.y_m) + ", " + std::to_string(w.z_m) + " m, yaw " +
                                std::to_string(w.yaw_rad) + ", pitch " + std::to_string(w.pitch_rad) + ", roll " +
                                std::to_string(w.roll_rad) + " rad)");
@@ -98,6 +140,37 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
     q.push_back(seed);
   }
   return JointTrajectory(kPlanPeriod_s, std::move(q));
+}
+
+JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& follower_plan, const control::Gains& gains) {
+  const auto samples = static_cast<std::size_t>(std::ceil(follower_plan.duration_s() / kPlanPeriod_s)) + 1;
+  std::vector<PerJoint<double>> leader;
+  leader.reserve(samples);
+  PerJoint<double> lead{};
+  // Sub-steps of a millisecond keep the integration of the first-order lead exact enough.
+  constexpr int kSubsteps = 10;
+  const double h = kPlanPeriod_s / kSubsteps;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double t = static_cast<double>(k) * kPlanPeriod_s;
+    const JointTrajectory::Sample s = follower_plan.at(t);
+    PerJoint<double> q = s.q;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      if (i == joint(3)) continue;  // held, not teleoperated
+      q[i] += lead[i];
+    }
+    leader.push_back(q);
+    for (int sub = 0; sub < kSubsteps; ++sub) {
+      const double now = t + sub * h;
+      const TaskPhase phase = plan.phase(now);
+      const bool free_air = phase == TaskPhase::lift || phase == TaskPhase::transport;
+      const JointTrajectory::Sample at = follower_plan.at(now);
+      for (std::size_t i = 0; i < kJointCount; ++i) {
+        const double drive = free_air ? 2.0 * at.qdd[i] : 0.0;
+        lead[i] += h * (drive - gains.kp[i] * lead[i]) / gains.kd[i];
+      }
+    }
+  }
+  return JointTrajectory(kPlanPeriod_s, std::move(leader));
 }
 
 OperatorModel::OperatorModel(const JointTrajectory& motion, const BladeKinematics& kinematics,

@@ -10,6 +10,13 @@
 
 namespace turner::sil {
 
+namespace {
+
+// The wrist pitch θ6 with which the arm holds the turner level over the plate and the tray.
+constexpr double kWristPitch_rad = -0.8;
+
+}  // namespace
+
 GravityFit identify_gravity(const World& world, ArmSide arm) {
   const mjModel* m = world.model();
   mjData* d = mj_makeData(m);
@@ -24,7 +31,7 @@ GravityFit identify_gravity(const World& world, ArmSide arm) {
       mj_resetData(m, d);
       d->qpos[qadr(2)] = t2;
       d->qpos[qadr(4)] = t4;
-      d->qpos[qadr(6)] = 0.4;
+      d->qpos[qadr(6)] = kWristPitch_rad;
       mj_forward(m, d);
       rows2.push_back({std::sin(t2), -std::sin(t2 + t4), d->qfrc_bias[dof(2)]});
       rows4.push_back({-std::sin(t2 + t4), 0.0, d->qfrc_bias[dof(4)]});

@@ -137,8 +137,16 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double descend_drop = above_tray.z_m - near_tray.z_m;
   add(descend_s, near_tray, TaskPhase::put, false, Profile::arrive_moving,
       kPutSpeed_m_s * descend_s / std::max(descend_drop, 1e-3));
-  add((kFinalApproach_m + kPutPress_m) / kPutSpeed_m_s, pressed, TaskPhase::put, false, Profile::steady);
-  add(0.3, pressed, TaskPhase::put);
+  // Moving steadily into the tray, then slowing to a stop deeper down over 0.1 s.
+  constexpr double kStop_s = 0.1;
+  const double stop_depth = 0.5 * kPutSpeed_m_s * kStop_s;
+  BladeWaypoint pressed_in = pressed;
+  pressed_in.z_m += stop_depth;
+  add((kFinalApproach_m + kPutPress_m - stop_depth) / kPutSpeed_m_s, pressed_in, TaskPhase::put, false, Profile::steady);
+  add(kStop_s, pressed, TaskPhase::put, false, Profile::leave_moving, kPutSpeed_m_s * kStop_s / stop_depth);
+  add(0.2, pressed, TaskPhase::put);
+  // The hand eases off before pulling the turner out from under the object.
+  add(0.35, touch, TaskPhase::retreat);
   add(0.6, pulled, TaskPhase::retreat);
   add(0.6, away, TaskPhase::retreat);
 }
@@ -166,6 +174,10 @@ BladeWaypoint TaskPlan::at(double t_s) const {
     // Cubic from rest to the end rate r: s = (r − 2)u³ + (3 − r)u².
     const double r = seg->end_rate;
     s = (r - 2.0) * u * u * u + (3.0 - r) * u * u;
+  } else if (seg->profile == Profile::leave_moving) {
+    // Cubic from the rate r to rest: s = (r − 2)u³ + (3 − 2r)u² + r·u.
+    const double r = seg->end_rate;
+    s = (r - 2.0) * u * u * u + (3.0 - 2.0 * r) * u * u + r * u;
   }
   BladeWaypoint w{};
   if (seg->around_base) {
@@ -182,9 +194,11 @@ BladeWaypoint TaskPlan::at(double t_s) const {
     w.y_m = lerp(seg->from.y_m, seg->to.y_m, s);
   }
   w.z_m = lerp(seg->from.z_m, seg->to.z_m, s);
-  w.yaw_rad = lerp(seg->from.yaw_rad, seg->to.yaw_rad, s);
-  w.pitch_rad = lerp(seg->from.pitch_rad, seg->to.pitch_rad, s);
-  w.roll_rad = lerp(seg->from.roll_rad, seg->to.roll_rad, s);
+  // The profile is for where the blade goes; it turns from rest to rest in every segment.
+  const double turn = min_jerk(u);
+  w.yaw_rad = lerp(seg->from.yaw_rad, seg->to.yaw_rad, turn);
+  w.pitch_rad = lerp(seg->from.pitch_rad, seg->to.pitch_rad, turn);
+  w.roll_rad = lerp(seg->from.roll_rad, seg->to.roll_rad, turn);
   return w;
 }
 

@@ -38,6 +38,14 @@ inline constexpr double kGripperClosed_rad = 0.3;
 // Throws std::runtime_error naming the time when the plan leaves the arm's reach.
 JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain);
 
+// The leader motion that makes the follower move as planned: under eq. (4) the follower
+// accelerates with the leader's lead, θ̈_f ≈ ½·(K_p·e + K_d·ė) for e = θ_l − θ_f, so an
+// operator who wants the follower on the plan keeps the leader ahead of it by the e that
+// solves K_d·ė + K_p·e = 2·θ̈_plan, as a skilled operator leads the follower they watch.
+// Only while the turner moves through free air (lifting and carrying): in contact the
+// follower is held by what it touches, not by its inertia.
+JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& follower_plan, const control::Gains& gains);
+
 // What a practised hand expects to push along the motion, from its internal model of the arms:
 // the feel of each joint (for its impedance) and the torque the motion takes (its
 // feedforward). Under four-channel control (eqs. 3–4) the pair's common mode obeys

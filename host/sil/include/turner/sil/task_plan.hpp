@@ -46,16 +46,17 @@ class TaskPlan {
   static BladeWaypoint home();
 
  private:
-  // How a segment moves from its start to its end: minimum jerk from rest to rest, or with a
-  // given speed at the end (as a hand keeps moving into a contact), or at constant speed.
-  enum class Profile : int { min_jerk, arrive_moving, steady };
+  // How a segment moves from its start to its end: minimum jerk from rest to rest, arriving
+  // at a given speed (as a hand keeps moving into a contact), at constant speed, or leaving
+  // at a given speed and coming to rest.
+  enum class Profile : int { min_jerk, arrive_moving, steady, leave_moving };
   struct Segment {
     double start_s, end_s;
     BladeWaypoint from, to;
     bool around_base;  // interpolate in cylindrical coordinates about the robot's base
     TaskPhase phase;
     Profile profile;
-    double end_rate;  // arrive_moving: progress per unit of normalised time at the end
+    double end_rate;  // arrive_moving, leave_moving: progress per unit of normalised time at the moving end
   };
   void add(double duration_s, const BladeWaypoint& to, TaskPhase phase, bool around_base = false,
            Profile profile = Profile::min_jerk, double end_rate = 0.0);
