@@ -28,9 +28,9 @@ struct TrainConfig {
   std::size_t max_epochs = 1000;
   std::size_t patience = 100;  // epochs without a better validation loss before stopping
   // α of the S2SM feedback (bptt.hpp). Half and half by default: with α = 1 (the model's
-  // whole follower prediction fed back) training on the synthetic demonstrations stalls at
-  // the targets' variance (validation MSE ≈ 0.14 after 160 epochs, warm-up or not), with
-  // α = 0.5 it reaches 2.0e-3 in 300 (README, "Training the S2SM model").
+  // whole follower prediction fed back) training on the synthetic demonstrations stalls near
+  // the targets' variance (validation MSE 0.13–0.19, warm-up or not), with α = 0.5 it
+  // reaches 2.0e-3 in 300 epochs (README, "Training the S2SM model").
   double feedback = 0.5;
   // α rises linearly from 0 over these first epochs: the network first learns the one-step
   // prediction from recorded inputs, then comes to rely on its own. Started at full
