@@ -29,12 +29,13 @@ std::optional<float> CompletionTimeDetector::update(float time_s, float theta1_r
   if (pressing <= parameters_.threshold_Nm) return std::nullopt;
 
   crossing_time_ = time_s;
-  // The put's rise starts from the lowest point before it: the blade's impact on the tray
-  // stops the arm, which the observer first reads as a dip, and the press rises from there.
+  // The put's rise starts from the bottom of the basin it climbs out of: walking back from the
+  // crossing, the lowest point before the torque rises again by more than the noise margin.
   std::size_t at = (next_ + kHistory - 1) % kHistory;
   std::size_t lowest = at;
   for (std::size_t walked = 1; walked < count_; ++walked) {
     at = (at + kHistory - 1) % kHistory;
+    if (pressing_[at] > pressing_[lowest] + parameters_.basin_margin_Nm) break;
     if (pressing_[at] < pressing_[lowest]) lowest = at;
   }
   at = lowest;

@@ -77,7 +77,8 @@ BladeKinematics::~BladeKinematics() {
 
 BladeKinematics::PairTorques BladeKinematics::inverse_dynamics(const PerJoint<double>& q, const PerJoint<double>& qd,
                                                               const PerJoint<double>& qdd) const {
-  mj_resetData(model_, data_);
+  // Only the arms' joints are set: the object's coordinates stay at rest where the model
+  // put them (zeroing the whole of mjData each call would cost more than the dynamics).
   for (std::size_t i = 0; i < kJointCount; ++i) {
     for (const auto& [qadr, dof] : {std::pair{qpos_[i], dof_[i]}, std::pair{leader_qpos_[i], leader_dof_[i]}}) {
       data_->qpos[qadr] = q[i];

@@ -122,7 +122,7 @@ std::string object_geoms(const ObjectSpec& o) {
   const bool egg = o.kind == ObjectKind::fried_egg;
   const double edge = o.kind == ObjectKind::hamburger_steak ? 0.004 : (egg ? 0.002 : 0.0025);
   constexpr int kSegments = 12;
-  const int inner_count = 7;
+  const int inner_count = 4;
   const double geom_mass = o.mass_kg / (kSegments + inner_count);
   // The egg's white is irregular: its edge radius varies around it.
   auto radius_at = [&](double a) {
@@ -139,7 +139,7 @@ std::string object_geoms(const ObjectSpec& o) {
     const double r0 = radius_at(a0) - edge;
     const double r1 = radius_at(a1) - edge;
     g += fmt::format(
-        R"(<geom type="capsule" size="{e}" fromto="{x0:.5f} {y0:.5f} 0 {x1:.5f} {y1:.5f} 0" mass="{m:.6f}" friction="{mu} 0.005 0.0001" condim="4" rgba="{c}" group="3"/>
+        R"(<geom type="capsule" size="{e}" fromto="{x0:.5f} {y0:.5f} 0 {x1:.5f} {y1:.5f} 0" mass="{m:.6f}" friction="{mu} 0.005 0.0001" rgba="{c}" group="3"/>
 )",
         fmt::arg("e", edge), fmt::arg("x0", r0 * std::cos(a0)), fmt::arg("y0", r0 * std::sin(a0)),
         fmt::arg("x1", r1 * std::cos(a1)), fmt::arg("y1", r1 * std::sin(a1)), fmt::arg("m", geom_mass),
@@ -147,9 +147,9 @@ std::string object_geoms(const ObjectSpec& o) {
   }
   for (int k = 0; k < inner_count; ++k) {
     const double r = k == 0 ? 0.0 : 0.5 * o.radius_m;
-    const double a = 2 * std::numbers::pi * k / 6;
+    const double a = 2 * std::numbers::pi * k / 3;
     g += fmt::format(
-        R"(<geom type="sphere" size="{e}" pos="{x:.5f} {y:.5f} 0" mass="{m:.6f}" friction="{mu} 0.005 0.0001" condim="4" rgba="{c}" group="3"/>
+        R"(<geom type="sphere" size="{e}" pos="{x:.5f} {y:.5f} 0" mass="{m:.6f}" friction="{mu} 0.005 0.0001" rgba="{c}" group="3"/>
 )",
         fmt::arg("e", edge), fmt::arg("x", r * std::cos(a)), fmt::arg("y", r * std::sin(a)), fmt::arg("m", geom_mass),
         fmt::arg("mu", o.friction), fmt::arg("c", colour));
@@ -187,7 +187,7 @@ std::string world_mjcf(const ObjectSpec& object) {
   return fmt::format(
       R"(<mujoco model="turner_sil">
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81" impratio="10" cone="pyramidal">
+  <option timestep="0.002" gravity="0 0 -9.81" impratio="10" cone="pyramidal">
     <flag multiccd="enable"/>
   </option>
   <visual>

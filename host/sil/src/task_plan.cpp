@@ -107,7 +107,7 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double carry_pitch = (1.0 - hurry) * 0.15 + hurry * style.lift_pitch_rad;
   const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, carry_z, azimuth,
                                  carry_pitch, 0.0};
-  constexpr double kPutPitch = -0.15;
+  constexpr double kPutPitch = -0.18;
   // Blade centre height at which the tip (half a blade ahead, pitched down) meets the tray.
   const double tip_drop = half_blade * std::sin(-kPutPitch);
   const BladeWaypoint touch{above_tray.x_m, above_tray.y_m, tray_z + tip_drop + 0.0005, azimuth, kPutPitch, 0.0};

@@ -6,9 +6,10 @@
 // The reaction torque comes through the disturbance observer, a first-order lag of 1/g
 // (67 ms for θ2's 15 rad/s): the threshold crossing itself trails the contact by tens of
 // milliseconds depending on how hard the operator presses. The detector therefore reports
-// the onset of the rise that crossed the threshold: the lowest point of the torque in the
-// 0.4 s before the crossing, where the turner's impact on the tray turned it around. The
-// crossing only identifies which rise is the put.
+// the onset of the rise that crossed the threshold: walking back from the crossing, the
+// lowest point of the torque before it rises again by more than a noise margin, where the
+// turner's impact on the tray turned it around. The crossing only identifies which rise is
+// the put.
 //
 // Streaming and allocation-free, so that the firmware can run it on the device as well.
 #pragma once
@@ -26,6 +27,9 @@ struct CompletionTimeParameters {
   float press_sign = 1.0f;
   // The arm is over the tray when θ1 is beyond this angle, on the side given by its sign.
   float put_theta1_rad = -0.45f;
+  // Larger than the observer's noise from the encoders' quantisation, smaller than the dip
+  // the impact makes [N·m].
+  float basin_margin_Nm = 0.15f;
 };
 
 class CompletionTimeDetector {

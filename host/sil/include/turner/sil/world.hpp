@@ -30,7 +30,7 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  static constexpr double kTimestep_s = 0.001;
+  static constexpr double kTimestep_s = 0.002;
 
   // Both arms at rest at the given angles, the object resting on the plate at (x, y) turned
   // by yaw. Throws std::invalid_argument when the object would not lie on the plate.
