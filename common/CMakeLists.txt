@@ -16,6 +16,13 @@ add_library(turner_common STATIC
   src/reaction_force_observer.cpp
   src/scalar.cpp
   src/text_buffer.cpp
+  src/wire/cobs.cpp
+  src/wire/device_error.cpp
+  src/wire/isotp.cpp
+  src/wire/messages.cpp
+  src/wire/mode.cpp
+  src/wire/serial_frame.cpp
+  src/wire/telemetry.cpp
 )
 target_include_directories(turner_common PUBLIC include)
 turner_embedded_code(turner_common)

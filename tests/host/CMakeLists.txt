@@ -17,3 +17,4 @@ target_link_libraries(turner-tests-common PRIVATE turner_common turner_sim GTest
 turner_host_code(turner-tests-common)
 gtest_discover_tests(turner-tests-common DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
 add_subdirectory(nn)
+add_subdirectory(wire)

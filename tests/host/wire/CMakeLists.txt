@@ -1,0 +1,10 @@
+add_executable(turner-tests-wire
+  device_test.cpp
+  framing_test.cpp
+  isotp_test.cpp
+  messages_test.cpp
+  weight_slots_test.cpp
+)
+target_link_libraries(turner-tests-wire PRIVATE turner_firmware turner_hal_model turner_nn_host GTest::gtest_main)
+turner_host_code(turner-tests-wire)
+gtest_discover_tests(turner-tests-wire DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)

@@ -1,0 +1,241 @@
+// The firmware application against modelled arms: uploads refused for each kind of damage
+// with the old model still active, mode entry rules, and SAFE on link loss.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "device_rig.hpp"
+#include "test_blobs.hpp"
+
+namespace turner::testing {
+namespace {
+
+std::string text(const wire::DeviceError& e) {
+  std::array<char, 256> t{};
+  wire::describe(e, t);
+  return t.data();
+}
+
+class Device : public ::testing::Test {
+ protected:
+  Device() : storage(flash.bytes, kSectorBytes), rig(storage) {
+    old_model = int8_model(1, 4, 10);
+    EXPECT_FALSE(rig.flash(old_model));
+    old_crc = rig.store.identity().crc;
+  }
+  void expect_old_model_active() {
+    const wire::Status s = rig.status();
+    EXPECT_TRUE(s.model.present && s.model.confirmed);
+    EXPECT_EQ(s.model.crc, old_crc);
+  }
+
+  Flash flash;
+  hal::RamFlash storage;
+  DeviceRig<> rig;
+  std::vector<std::uint8_t> old_model;
+  std::uint32_t old_crc = 0;
+};
+
+TEST_F(Device, AFlashedModelBecomesActiveAndConfirmed) {
+  const std::vector<std::uint8_t> next = int8_model(2, 8, 11);
+  EXPECT_FALSE(rig.flash(next));
+  const wire::Status s = rig.status();
+  EXPECT_EQ(s.model.crc, nn::parse_model_blob(next)->crc);
+  EXPECT_TRUE(s.model.confirmed);
+  EXPECT_EQ(s.model.layers, 2);
+  EXPECT_EQ(s.model.generation, 2u);
+  EXPECT_NE(s.model.slot, 0) << "the second model goes to the other slot";
+}
+
+TEST_F(Device, EveryByteOfAnUploadCorruptedInTurnIsRefusedWithTheOldModelKept) {
+  const std::vector<std::uint8_t> next = int8_model(1, 4, 12);
+  std::size_t refused = 0;
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    std::vector<std::uint8_t> damaged = next;
+    damaged[i] ^= 0x5A;
+    const auto e = rig.flash(damaged);
+    ASSERT_TRUE(e) << "byte " << i << " corrupted was accepted";
+    EXPECT_EQ(e->code, wire::ErrorCode::blob_refused) << "byte " << i << ": " << text(*e);
+    ++refused;
+    ASSERT_EQ(rig.store.identity().crc, old_crc) << "byte " << i;
+  }
+  expect_old_model_active();
+  std::printf("%zu of %zu single-byte corruptions refused\n", refused, next.size());
+}
+
+TEST_F(Device, DamageInTransitIsCaughtByTheTransferCrc) {
+  const std::vector<std::uint8_t> next = int8_model(1, 4, 13);
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); })));
+  std::vector<std::uint8_t> damaged = next;
+  damaged[100] ^= 1;
+  for (std::size_t at = 0; at < damaged.size(); at += 1024) {
+    const wire::UploadChunk c{static_cast<std::uint32_t>(at),
+                              std::span<const std::uint8_t>(damaged).subspan(at, std::min<std::size_t>(1024, damaged.size() - at))};
+    ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(c, out); })));
+  }
+  const auto e = rig.commit();
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::transfer_crc) << text(*e);
+  expect_old_model_active();
+}
+
+TEST_F(Device, TruncatedUploadsAreRefused) {
+  const std::vector<std::uint8_t> next = int8_model(1, 4, 14);
+  // Stopped early: committed before the last chunk.
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  rig.ask([&](auto out) { return wire::encode(begin, out); });
+  const wire::UploadChunk c{0, std::span<const std::uint8_t>(next).first(1024)};
+  rig.ask([&](auto out) { return wire::encode(c, out); });
+  auto e = rig.commit();
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::upload_incomplete) << text(*e);
+  EXPECT_NE(text(*e).find("1024 of"), std::string::npos) << text(*e);
+  // Cut short consistently: the size and CRC announced for fewer bytes than the blob holds.
+  for (const std::size_t keep : {std::size_t{10}, std::size_t{104}, next.size() / 2, next.size() - 4}) {
+    e = rig.flash(std::span<const std::uint8_t>(next).first(keep));
+    ASSERT_TRUE(e) << keep;
+    EXPECT_EQ(e->code, wire::ErrorCode::blob_refused) << keep << ": " << text(*e);
+  }
+  expect_old_model_active();
+}
+
+TEST_F(Device, DuplicatedPacketsAreAnsweredOnceAndReorderedChunksRefused) {
+  const std::vector<std::uint8_t> next = int8_model(1, 4, 15);
+  const std::span<const std::uint8_t> blob(next);
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  rig.ask([&](auto out) { return wire::encode(begin, out); });
+  std::array<std::uint8_t, 1100> m{};
+  const std::size_t n = wire::encode(wire::UploadChunk{0, blob.first(1024)}, m);
+  const std::span<const std::uint8_t> chunk0(m.data(), n);
+  const std::uint8_t seq = ++rig.sequence;
+  const auto first = rig.request_as(seq, chunk0);
+  const auto again = rig.request_as(seq, chunk0);  // the same packet twice (a resend)
+  EXPECT_EQ(wire::decode_chunk_ack(first), 1024u);
+  EXPECT_EQ(first, again) << "a duplicate gets the same reply and is not written twice";
+  // The same chunk under a new sequence number is a replay, not a resend.
+  auto e = wire::decode_error(rig.request(chunk0));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::chunk_out_of_order) << text(*e);
+  // Chunks swapped: the third arrives before the second.
+  rig.ask([&](auto out) { return wire::encode(begin, out); });
+  rig.ask([&](auto out) { return wire::encode(wire::UploadChunk{0, blob.first(1024)}, out); });
+  e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(wire::UploadChunk{2048, blob.subspan(2048, 100)}, out); }));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::chunk_out_of_order);
+  EXPECT_NE(text(*e).find("offset 2048 arrived, 1024 was expected"), std::string::npos) << text(*e);
+  expect_old_model_active();
+}
+
+TEST_F(Device, AWrongShapeModelIsRefused) {
+  for (const auto& [blob, what] : {std::pair{int8_model(3, 8, 16), "three layers"},
+                                   std::pair{int8_model(1, 132, 17), "132 units"},
+                                   std::pair{float_model(1, 8, 18), "a float blob"}}) {
+    const auto e = rig.flash(blob);
+    ASSERT_TRUE(e) << what;
+    EXPECT_EQ(e->code, wire::ErrorCode::wrong_shape) << what << ": " << text(*e);
+  }
+  expect_old_model_active();
+}
+
+TEST_F(Device, ABlobWhoseSelfTestFailsIsRefused) {
+  const auto e = rig.flash(with_wrong_self_test(int8_model(1, 4, 19), 1, 4));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::self_test_failed) << text(*e);
+  EXPECT_NE(text(*e).find("failed its self-test"), std::string::npos);
+  expect_old_model_active();
+}
+
+TEST_F(Device, ALargerBlobThanTheSlotIsRefusedAtBegin) {
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(kSlotBytes), 0};
+  const auto e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); }));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::upload_too_large);
+}
+
+TEST_F(Device, ModesEnterOnlyFromIdleAndSafeIsLatched) {
+  auto e = rig.set_mode(wire::Mode::autonomous);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::no_task);
+  EXPECT_FALSE(rig.set_mode(wire::Mode::teleop));
+  rig.tick(10);
+  e = rig.set_mode(wire::Mode::autonomous);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::mode_refused) << text(*e);
+  e = rig.commit();
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::not_idle);
+  EXPECT_FALSE(rig.set_mode(wire::Mode::safe));
+  e = rig.set_mode(wire::Mode::teleop);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::safe_latched) << text(*e);
+  EXPECT_FALSE(rig.set_mode(wire::Mode::idle));
+  EXPECT_EQ(rig.status().mode, wire::Mode::idle);
+}
+
+TEST_F(Device, AutonomousWithoutAModelIsRefused) {
+  Flash empty;
+  hal::RamFlash storage2(empty.bytes, kSectorBytes);
+  DeviceRig fresh(storage2);
+  fresh.ask([](auto out) { return wire::encode_set_task({0.5f, 0.0f, 8.0f}, out); });
+  const auto e = fresh.set_mode(wire::Mode::autonomous);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::no_model);
+}
+
+TEST_F(Device, LinkLossInAutonomousEntersSafeWithinTheTimeout) {
+  ASSERT_FALSE(wire::decode_error(rig.ask([](auto out) { return wire::encode_set_task({0.5f, 0.0f, 8.0f}, out); })));
+  ASSERT_FALSE(rig.set_mode(wire::Mode::autonomous));
+  // The host keeps the link for half a second, then falls silent.
+  for (int k = 0; k < 250; ++k) {
+    rig.tick();
+    if (k % 25 == 0) rig.ask([](auto out) { return wire::encode_bare(wire::MessageType::heartbeat, out); });
+  }
+  ASSERT_EQ(rig.app->mode(), wire::Mode::autonomous) << wire::safe_reason_text(rig.status().safe_reason);
+  int ticks = 0;
+  while (rig.app->mode() == wire::Mode::autonomous && ticks < 1000) {
+    rig.tick();
+    ++ticks;
+  }
+  const wire::Status s = rig.status();
+  EXPECT_EQ(s.mode, wire::Mode::safe);
+  EXPECT_EQ(s.safe_reason, wire::SafeReason::link_lost);
+  EXPECT_LE(ticks, static_cast<int>(firmware::kLinkTimeoutTicks) + 25 + 1);
+  std::printf("SAFE %d ticks (%d ms) after the last packet; timeout %u ms\n", ticks + 24, 2 * (ticks + 24),
+              2 * firmware::kLinkTimeoutTicks);
+  auto e = rig.set_mode(wire::Mode::autonomous);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::safe_latched);
+}
+
+TEST_F(Device, TelemetryFollowsTheDecimationAndIsNumbered) {
+  ASSERT_FALSE(wire::decode_error(rig.ask([](auto out) { return wire::encode_set_telemetry(5, out); })));
+  rig.tick(100);
+  ASSERT_EQ(rig.pipe.telemetry.size(), 20u);
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(rig.pipe.telemetry[k].sequence, k);
+  EXPECT_FALSE(rig.pipe.telemetry[0].has_leader);
+  rig.set_mode(wire::Mode::teleop);
+  rig.pipe.accept_telemetry = false;
+  rig.tick(10);
+  EXPECT_EQ(rig.status().telemetry_dropped, 2u);
+  rig.pipe.accept_telemetry = true;
+  rig.tick(5);
+  EXPECT_TRUE(rig.pipe.telemetry.back().has_leader);
+  EXPECT_EQ(rig.pipe.telemetry.back().sequence, 22) << "dropped samples leave a gap the host sees";
+  const auto e = wire::decode_error(rig.ask([](auto out) { return wire::encode_set_telemetry(501, out); }));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::bad_decimation);
+}
+
+TEST_F(Device, IdleHoldsTheArmsWithoutOverruns) {
+  rig.tick(500);
+  const wire::Status s = rig.status();
+  EXPECT_EQ(s.mode, wire::Mode::idle) << wire::safe_reason_text(s.safe_reason);
+  EXPECT_EQ(s.overruns, 0u);
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    EXPECT_NEAR(rig.bus.plant(hal::Arm::follower).theta()[j], DeviceRig<>::kStart[j], 0.02f) << "joint " << j + 1;
+  }
+}
+
+}  // namespace
+}  // namespace turner::testing
