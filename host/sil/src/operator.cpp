@@ -1,6 +1,7 @@
 #include "turner/sil/operator.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -125,8 +126,13 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
     BladeWaypoint w = plan.at(t);
     w.pitch_rad += pitch[k];
     w.roll_rad += roll[k];
-    const BladePose target = blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, w.pitch_rad, w.roll_rad);
-    const auto solved = kinematics.inverse(target, seed);
+    // Where the wrist runs out of range the hand tilts the turner only as far as it goes.
+    std::optional<PerJoint<double>> solved;
+    for (int attempt = 0; attempt < 6 && !solved; ++attempt) {
+      const double keep = 1.0 - 0.15 * attempt;
+      solved = kinematics.inverse(
+          blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, keep * w.pitch_rad, keep * w.roll_rad), seed);
+    }
     if (!solved) {
       throw std::runtime_error("the task plan leaves the follower's reach at t = " + std::to_string(t) + " s (" +
                                phase_name(plan.phase(t)) + " phase, blade at " + std::to_string(w.x_m) + ", " +
@@ -165,7 +171,7 @@ JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& foll
       const bool free_air = phase == TaskPhase::lift || phase == TaskPhase::transport;
       const JointTrajectory::Sample at = follower_plan.at(now);
       for (std::size_t i = 0; i < kJointCount; ++i) {
-        const double drive = free_air ? 2.0 * at.qdd[i] : 0.0;
+        const double drive = free_air ? at.qdd[i] : 0.0;
         lead[i] += h * (drive - gains.kp[i] * lead[i]) / gains.kd[i];
       }
     }

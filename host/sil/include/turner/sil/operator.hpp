@@ -39,9 +39,11 @@ inline constexpr double kGripperClosed_rad = 0.3;
 JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& kinematics, double tilt_gain);
 
 // The leader motion that makes the follower move as planned: under eq. (4) the follower
-// accelerates with the leader's lead, θ̈_f ≈ ½·(K_p·e + K_d·ė) for e = θ_l − θ_f, so an
-// operator who wants the follower on the plan keeps the leader ahead of it by the e that
-// solves K_d·ė + K_p·e = 2·θ̈_plan, as a skilled operator leads the follower they watch.
+// accelerates with the leader's lead e = θ_l − θ_f through K_p·e + K_d·ė, so an operator who
+// wants the follower on the plan keeps the leader ahead of it, as a skilled operator leads
+// the follower they watch. The lead solves K_d·ė + K_p·e = θ̈_plan: half the lead eq. (4)
+// alone asks for, because the leader, held only by the hand's impedance, itself gives way to
+// the coupling by about as much (measured: the larger lead overshoots the plan at T = 3 s).
 // Only while the turner moves through free air (lifting and carrying): in contact the
 // follower is held by what it touches, not by its inertia.
 JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& follower_plan, const control::Gains& gains);

@@ -24,8 +24,8 @@ struct HotPlate {
 
 // The tray the object is put on, to the follower's right.
 struct Tray {
-  static constexpr double kCenterX_m = 0.28;
-  static constexpr double kCenterY_m = -0.30;
+  static constexpr double kCenterX_m = 0.33;
+  static constexpr double kCenterY_m = -0.27;
   static constexpr double kHalfX_m = 0.11;
   static constexpr double kHalfY_m = 0.09;
   static constexpr double kSurfaceZ_m = 0.060;
