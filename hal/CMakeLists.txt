@@ -9,6 +9,12 @@ else()
   add_library(turner_hal_host STATIC host/src/console.cpp)
   target_link_libraries(turner_hal_host PUBLIC turner_hal)
   turner_host_code(turner_hal_host)
+  # The SIL device's backends: its link on a pseudo-terminal or SocketCAN, the host clock,
+  # flash in a file.
+  add_library(turner_hal_sil STATIC sil/src/file_flash.cpp sil/src/pty_link.cpp sil/src/socketcan_link.cpp)
+  target_include_directories(turner_hal_sil PUBLIC sil/include)
+  target_link_libraries(turner_hal_sil PUBLIC turner_hal)
+  turner_host_code(turner_hal_sil)
 endif()
 
 add_library(turner_hal_model INTERFACE)

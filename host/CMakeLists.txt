@@ -15,18 +15,25 @@ add_subdirectory(dataset)
 add_subdirectory(nn)
 add_subdirectory(sim)
 add_subdirectory(sil)
+add_subdirectory(device)
+add_subdirectory(link)
 
 add_executable(turner
   turner/demonstration_source.cpp
+  turner/device_session.cpp
   turner/episode_plots.cpp
+  turner/flash_command.cpp
+  turner/logs_command.cpp
   turner/main.cpp
+  turner/mode_command.cpp
   turner/model_command.cpp
   turner/prediction_report.cpp
   turner/progress.cpp
   turner/quantize_command.cpp
   turner/sil_commands.cpp
+  turner/status_command.cpp
   turner/teleop_rig_command.cpp
   turner/train_command.cpp
 )
-target_link_libraries(turner PRIVATE turner_sim turner_sil turner_nn_host CLI11::CLI11 fmt::fmt)
+target_link_libraries(turner PRIVATE turner_sim turner_sil turner_nn_host turner_link turner_firmware CLI11::CLI11 fmt::fmt)
 turner_host_code(turner)

@@ -5,9 +5,13 @@
 #include <exception>
 #include <stdexcept>
 
+#include "flash_command.hpp"
+#include "logs_command.hpp"
+#include "mode_command.hpp"
 #include "model_command.hpp"
 #include "quantize_command.hpp"
 #include "sil_commands.hpp"
+#include "status_command.hpp"
 #include "teleop_rig_command.hpp"
 #include "train_command.hpp"
 
@@ -19,6 +23,10 @@ int main(int argc, char** argv) {
   turner::cli::add_train_command(app);
   turner::cli::add_quantize_command(app);
   turner::cli::add_model_command(app);
+  turner::cli::add_flash_command(app);
+  turner::cli::add_logs_command(app);
+  turner::cli::add_status_command(app);
+  turner::cli::add_mode_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -93,7 +93,7 @@ std::optional<TelemetrySample> CanTelemetryAssembler::on_frame(const CanFrame& f
     building_ = TelemetrySample{};
     building_.sequence = widened_;
     building_.mode = static_cast<Mode>(mode);
-    building_.has_leader = building_.mode == Mode::teleop;
+    building_.has_leader = building_.mode == Mode::teleop || building_.mode == Mode::autonomous;
   }
   const std::size_t j = k % kCanFramesPerArm;
   control::ArmResponse& arm = k >= kCanFramesPerArm ? building_.leader : building_.follower;

@@ -61,7 +61,7 @@ TEST(Messages, ChunkCarriesItsBytes) {
 TelemetrySample sample(bool leader) {
   TelemetrySample s;
   s.sequence = 300;
-  s.mode = leader ? Mode::teleop : Mode::autonomous;
+  s.mode = leader ? Mode::teleop : Mode::idle;
   s.has_leader = leader;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     s.follower.theta[j] = 0.1f * static_cast<float>(j) - 0.3f;

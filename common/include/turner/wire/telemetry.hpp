@@ -1,5 +1,6 @@
-// Telemetry: the follower's response (and the leader's in teleop) every n-th control tick,
-// numbered so that the host can tell a lost sample from a late one.
+// Telemetry: the follower's response every n-th control tick, with the leader's in teleop
+// (the operator's arm) and autonomous (the model's command), numbered so that the host can
+// tell a lost sample from a late one.
 //
 // Each value is an int16 in fixed units: θ in 1e-4 rad (±3.27 rad covers every joint's
 // range), θ̇ in 1e-3 rad/s (±32.7 rad/s, five times the fastest joint's no-load speed), τ

@@ -177,9 +177,10 @@ class Application {
     wire::TelemetrySample s;
     s.sequence = telemetry_sequence_++;
     s.mode = mode_;
-    s.has_leader = mode_ == wire::Mode::teleop;
+    // The leader of an episode: the operator's arm in teleop, the model's command in autonomous.
+    s.has_leader = mode_ == wire::Mode::teleop || mode_ == wire::Mode::autonomous;
     s.follower = mode_ == wire::Mode::safe ? safe_.response(hal::Arm::follower) : controller_.step().follower.response;
-    s.leader = s.has_leader ? controller_.step().leader.response : safe_.response(hal::Arm::leader);
+    s.leader = mode_ == wire::Mode::teleop ? controller_.step().leader.response : policy_.command();
     if (link_.send_telemetry(s, now_ms)) {
       ++telemetry_sent_;
     } else {

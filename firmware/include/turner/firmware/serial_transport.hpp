@@ -20,7 +20,7 @@ class SerialTransport {
   static constexpr std::size_t kTxBytes = 4096;
   static constexpr std::size_t kReplyReserve = 256;
 
-  explicit SerialTransport(Link& link) : link_(link), decoder_(rx_frame_) {}
+  explicit SerialTransport(Link& link) : link_(link), decoder_(std::span<std::uint8_t>(rx_frame_, kRxFrameBytes)) {}
 
   std::size_t receive(std::span<std::uint8_t> in, std::uint32_t) {
     for (;;) {

@@ -1,0 +1,123 @@
+// turner-device: the firmware application as a host process, for the host tool to talk to
+// exactly as to a board. Its link is a pseudo-terminal (the path is printed) or a SocketCAN
+// interface; its arms are the MuJoCo SIL world or the identified joint model; its weight
+// slots live in memory or in a file.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iterator>
+#include <optional>
+
+#include "device_loop.hpp"
+#include "turner/firmware/can_transport.hpp"
+#include "turner/firmware/serial_transport.hpp"
+#include "turner/hal/model/model_joint_bus.hpp"
+#include "turner/hal/sil/pty_link.hpp"
+#include "turner/hal/sil/socketcan_link.hpp"
+#include "turner/sil/scene.hpp"
+#include "turner/sil/sil_config.hpp"
+#include "turner/sil/sil_joint_bus.hpp"
+
+namespace {
+
+using namespace turner;
+
+std::atomic<bool> g_stop{false};
+
+// Away from the plate, wrist clear of its singularity: where the arms wait between trials.
+constexpr PerJoint<double> kRestPose = {0.0, -0.2, 0.0, -2.1, 0.0, -0.7, 0.0, 0.0};
+
+// Puts a blob into the slots before the device starts, as a factory image would be: it is
+// then tried on probation at boot like any committed upload.
+void preload(hal::sil::FileFlash& flash, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read model " + path);
+  const std::vector<std::uint8_t> blob{std::istreambuf_iterator<char>(in), {}};
+  firmware::WeightSlots<hal::sil::FileFlash> slots(flash, device::kSlotBytes);
+  const firmware::SlotChoice choice = slots.choose();
+  std::uint32_t generation = 0;
+  for (std::size_t k = 0; k < firmware::kSlotCount; ++k) generation = std::max(generation, slots.record(k, false).generation);
+  const auto report = [&](const std::optional<wire::DeviceError>& e) {
+    if (!e) return;
+    std::array<char, 256> text{};
+    wire::describe(*e, text);
+    throw std::runtime_error("cannot preload " + path + ": " + text.data());
+  };
+  report(slots.begin(static_cast<std::uint32_t>(blob.size()), codec::crc32(blob), choice.active));
+  for (std::size_t at = 0; at < blob.size(); at += 4096) {
+    report(slots.write(static_cast<std::uint32_t>(at),
+                       std::span<const std::uint8_t>(blob).subspan(at, std::min<std::size_t>(4096, blob.size() - at))));
+  }
+  report(slots.complete());
+  report(slots.seal(generation + 1));
+}
+
+template <typename Run>
+int with_link(const std::string& can_interface, Run run) {
+  if (can_interface.empty()) {
+    hal::sil::PtyLink pty;
+    fmt::print("turner-device: serial link on {}\n", pty.path());
+    std::fflush(stdout);
+    firmware::SerialTransport<hal::sil::PtyLink> transport(pty);
+    return run(transport, pty.fd());
+  }
+  hal::sil::SocketCanLink can(can_interface);
+  fmt::print("turner-device: CAN link on {} (ISO-TP {:03x}/{:03x}, telemetry {:03x}-{:03x})\n", can_interface,
+             wire::kCanHostToDeviceId, wire::kCanDeviceToHostId, wire::kCanTelemetryBaseId,
+             wire::kCanTelemetryBaseId + wire::kCanTelemetryIds - 1);
+  std::fflush(stdout);
+  auto transport = std::make_unique<firmware::CanTransport<hal::sil::SocketCanLink>>(can);
+  return run(*transport, can.fd());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"turner-device: the firmware as a host process, on a pseudo-terminal or a CAN interface"};
+  bool pty = false;
+  std::string can_interface, plant = "mujoco", storage, model;
+  double seconds = 0.0;
+  auto* serial_flag = app.add_flag("--pty", pty, "serial link on a new pseudo-terminal (its path is printed)");
+  auto* can_option = app.add_option("--can", can_interface, "CAN link on this SocketCAN interface (e.g. vcan0)");
+  serial_flag->excludes(can_option);
+  app.add_option("--plant", plant, "the arms: mujoco (the SIL world) or model (the identified joint model)")
+      ->check(CLI::IsMember({"mujoco", "model"}));
+  app.add_option("--storage", storage, "keep the weight slots in this file (default: memory)");
+  app.add_option("--model", model, "a model blob to put in the slots before starting")->check(CLI::ExistingFile);
+  app.add_option("--seconds", seconds, "stop after this long (default: until SIGINT or SIGTERM)");
+  CLI11_PARSE(app, argc, argv);
+  if (!pty && can_interface.empty()) {
+    fmt::print(stderr, "turner-device: choose a link: --pty or --can IFACE\n");
+    return 2;
+  }
+  std::signal(SIGINT, [](int) { g_stop = true; });
+  std::signal(SIGTERM, [](int) { g_stop = true; });
+  try {
+    hal::sil::FileFlash flash(storage, firmware::kSlotCount * device::kSlotBytes, device::kSectorBytes);
+    if (!model.empty()) preload(flash, model);
+    if (plant == "model") {
+      const control::ControllerConfig config = control::paper_config();
+      PerJoint<float> start{};
+      for (std::size_t i = 0; i < kJointCount; ++i) start[i] = static_cast<float>(kRestPose[i]);
+      hal::model::ModelJointBus bus(config.leader, config.follower, start, crane_x7::kControlPeriod_s);
+      const device::DeviceParts parts{flash, config, seconds, g_stop};
+      return with_link(can_interface, [&](auto& link, int fd) { return device::run_device(bus, [] {}, link, fd, parts); });
+    }
+    sil::World world(sil::default_object(sil::ObjectKind::pancake));
+    world.reset(kRestPose, kRestPose, sil::grid_position(sil::GridPosition::center), 0.0);
+    sil::SilJointBus bus(world, sil::crane_x7_servos());
+    const control::ControllerConfig config = sil::sil_controller_config(world);
+    const device::DeviceParts parts{flash, config, seconds, g_stop};
+    const auto advance = [&bus] {
+      bus.advance(crane_x7::kControlPeriod_s,
+                  [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+    };
+    return with_link(can_interface, [&](auto& link, int fd) { return device::run_device(bus, advance, link, fd, parts); });
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "turner-device: {}\n", e.what());
+    return 1;
+  }
+}
