@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -10,14 +11,25 @@
 namespace turner::sil {
 
 JointTrajectory leader_path(const dataset::Episode& episode, double time_scale) {
+  // The recorded angles carry the encoders' 1.5 mrad steps, which differentiated twice would
+  // be all noise: the path is averaged over 20 ms windows, every 10 ms, as a hand would
+  // retrace it.
+  constexpr double kStep_s = 0.01;
+  constexpr double kWindow_s = 0.02;
+  const double rate = episode.rate_hz;
+  const auto n = episode.leader.size();
   std::vector<PerJoint<double>> q;
-  q.reserve(episode.leader.size());
-  for (const control::ArmResponse& r : episode.leader) {
-    PerJoint<double> sample{};
-    for (std::size_t i = 0; i < kJointCount; ++i) sample[i] = r.theta[i];
-    q.push_back(sample);
+  for (double t = 0.0; t * rate < static_cast<double>(n); t += kStep_s) {
+    const auto from = static_cast<std::size_t>(std::max(0.0, (t - kWindow_s / 2) * rate));
+    const auto to = std::min(n, static_cast<std::size_t>((t + kWindow_s / 2) * rate) + 1);
+    PerJoint<double> mean{};
+    for (std::size_t k = from; k < to; ++k) {
+      for (std::size_t i = 0; i < kJointCount; ++i) mean[i] += episode.leader[k].theta[i];
+    }
+    for (double& v : mean) v /= static_cast<double>(to - from);
+    q.push_back(mean);
   }
-  return JointTrajectory(time_scale / episode.rate_hz, std::move(q));
+  return JointTrajectory(kStep_s * time_scale, std::move(q));
 }
 
 std::vector<SurveyTrial> survey(const SurveyOptions& o, const std::function<void(std::size_t, std::size_t)>& progress) {
