@@ -1,6 +1,7 @@
-# Cortex-M backend: startup, linker script, SysTick, semihosting console. An object library,
+# Cortex-M backend: startup, linker script, SysTick, the MPS2 UART, semihosting console. An object library,
 # so that the vector table and reset code are always linked into an image.
 add_library(turner_hal_cortex_m OBJECT
+  src/cmsdk_uart.cpp
   src/console.cpp
   src/semihosting.cpp
   src/stack_watermark.cpp
