@@ -51,6 +51,12 @@ CanTransport::CanTransport(const std::string& interface)
       can_filter{wire::kCanHostToDeviceId & ~3u, CAN_SFF_MASK & ~3u},
   };
   setsockopt(raw_, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(), sizeof filters);
+  // While a write waits for an upload packet to go out, nothing reads this socket: it must
+  // hold every frame of the packet (2 KiB is 294 frames) or the wire count comes out short.
+  const int buffer_bytes = 4 << 20;
+  if (setsockopt(raw_, SOL_SOCKET, SO_RCVBUFFORCE, &buffer_bytes, sizeof buffer_bytes) != 0) {
+    setsockopt(raw_, SOL_SOCKET, SO_RCVBUF, &buffer_bytes, sizeof buffer_bytes);
+  }
   sockaddr_can address{};
   address.can_family = AF_CAN;
   address.can_ifindex = static_cast<int>(index);

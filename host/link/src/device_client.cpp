@@ -99,7 +99,10 @@ FlashReport DeviceClient::flash(std::span<const std::uint8_t> blob,
   ask("the upload", [&](auto out) { return wire::encode(begin, out); });
   for (std::size_t at = 0; at < blob.size(); at += chunk) {
     const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};
-    const auto next = wire::decode_chunk_ack(ask("an upload chunk", [&](auto out) { return wire::encode(c, out); }));
+    // A chunk takes 0.1 s to cross QEMU's one-byte UART buffer; waiting a second avoids
+    // resending what is merely slow.
+    const auto next = wire::decode_chunk_ack(
+        ask("an upload chunk", [&](auto out) { return wire::encode(c, out); }, std::chrono::milliseconds(1000)));
     if (next != at + c.bytes.size()) throw std::runtime_error("the device acknowledged the wrong chunk: flash again");
     progress(at + c.bytes.size(), blob.size());
   }

@@ -1,0 +1,34 @@
+// The device commands of the turner tool (the same sources) in an executable without the
+// trainer, which is compiled for the build machine's CPU (-march=native) and would not run
+// on the CPU QEMU emulates for the SocketCAN test VM.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <exception>
+#include <stdexcept>
+
+#include "flash_command.hpp"
+#include "logs_command.hpp"
+#include "mode_command.hpp"
+#include "status_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"turner (device commands)"};
+  app.require_subcommand(1);
+  turner::cli::add_flash_command(app);
+  turner::cli::add_logs_command(app);
+  turner::cli::add_status_command(app);
+  turner::cli::add_mode_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "turner: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "turner: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}
