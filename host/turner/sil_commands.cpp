@@ -100,7 +100,12 @@ void survey(const SurveyCommandOptions& o) {
         timed++;
       }
     }
-    disagreements += t.success_vision != t.success_truth ? 1 : 0;
+    if (t.success_vision != t.success_truth) {
+      ++disagreements;
+      fmt::print("  disagreement: {} T={:g} s {:.0f} g trial {}: the tray image says {}, the simulation {}\n",
+                 sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
+                 t.success_vision ? "success" : "failure", t.success_truth ? "resting on the tray" : "not resting on the tray");
+    }
     worst_position_error = std::max(worst_position_error, t.position_error_m);
   }
   for (const double T : s.times_s) {

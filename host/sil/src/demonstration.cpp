@@ -98,6 +98,9 @@ dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
   if (spec.object.kind != world_->object().kind || spec.object.mass_kg != world_->object().mass_kg) {
     throw std::invalid_argument("demonstration " + spec.id + " asks for another object than this session's");
   }
+  // Planning gets a fresh copy of the model's kinematics each trial: solvers warm-started from
+  // the previous trial's state would make a trial depend on the ones run before it.
+  const BladeKinematics kinematics(world_->model());
   std::mt19937_64 rng(spec.seed);
   const OperatorStyle style = human_style(spec.commanded_T_s, rng);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -109,9 +112,9 @@ dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
   const TaskPlan plan(spec.position, style);
   // The follower's motion as the operator means it, and the leader motion that produces it;
   // a replay drives the leader along a recorded path as it is.
-  const JointTrajectory motion = spec.replay != nullptr ? *spec.replay : plan_joint_motion(plan, *kinematics_, tilt_gain);
+  const JointTrajectory motion = spec.replay != nullptr ? *spec.replay : plan_joint_motion(plan, kinematics, tilt_gain);
   const JointTrajectory leader = spec.replay != nullptr ? *spec.replay : leading_motion(plan, motion, config_.gains);
-  Operator human(leader, OperatorModel(motion, *kinematics_, config_), hand);
+  Operator human(leader, OperatorModel(motion, kinematics, config_), hand);
 
   world_->reset(motion.start(), motion.start(), spec.position, spec.object_yaw_rad);
   dataset::Episode e;
