@@ -34,9 +34,33 @@ void collect(const CollectOptions& o) {
   bar.finish();
   const dataset::Manifest manifest = dataset::Manifest::load(o.out);
   int successes = 0;
-  for (const auto& e : manifest.entries()) successes += e.success ? 1 : 0;
+  double worst_time_error = 0.0;
+  double sum_signed_error = 0.0;
+  double sum_squared_error = 0.0;
+  int timed = 0;
+  double worst_truth_error = 0.0;
+  for (const auto& entry : manifest.entries()) {
+    successes += entry.success ? 1 : 0;
+    if (!entry.success || entry.completion_time_s < 0.0) continue;
+    // Against the command (the paper's human figures) and against the simulation's contact.
+    const double error = entry.completion_time_s - entry.command_T_s;
+    sum_signed_error += error;
+    sum_squared_error += error * error;
+    worst_time_error = std::max(worst_time_error, std::abs(error));
+    ++timed;
+    const dataset::Episode e = dataset::read_episode(std::filesystem::path(o.out) / entry.file);
+    if (e.truth && e.truth->object_tray_contact_s >= 0.0) {
+      worst_truth_error = std::max(worst_truth_error, std::abs(entry.completion_time_s - e.truth->object_tray_contact_s));
+    }
+  }
   fmt::print("{} demonstrations in {} ({} successful), manifest {}/{}\n", manifest.entries().size(), o.out, successes,
              o.out, dataset::Manifest::kFileName);
+  if (timed > 0) {
+    const double mean = sum_signed_error / timed;
+    fmt::print("t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
+               mean, sum_squared_error / timed - mean * mean);
+    fmt::print("t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms\n", 1000.0 * worst_truth_error);
+  }
 }
 
 struct SurveyCommandOptions {
