@@ -3,8 +3,8 @@
 # (turner-device --pty) and the Cortex-M4F firmware under QEMU (-serial pty). Flashes two
 # models and checks that each becomes active by its identity and self-test, that a damaged
 # upload is refused with the old model kept, streams 500 Hz telemetry into an episode with no
-# sample lost, and checks the one-line errors for a missing and a busy port and for --can on a
-# kernel without AF_CAN.
+# sample lost (with the leader in teleop), switches modes (SAFE latched until idle), and checks
+# the one-line errors for a missing and a busy port and for --can on a kernel without AF_CAN.
 #   serial_link_test.sh TURNER TURNER_DEVICE M4F_DEVICE_IMAGE
 set -euo pipefail
 turner="$1" device="$2" image="$3"
@@ -61,6 +61,21 @@ out=$("$turner" logs --serial "$sil" --out "$work/episode.h5" --seconds 3)
 echo "$out" | tail -2
 grep -qP "the device sent [1-9][0-9]+ and dropped 0; 0 lost on the link, 0 gaps" <<<"$out" || fail "samples lost: $out"
 [[ -s "$work/episode.h5" ]] || fail "no episode written"
+
+# Modes on the identified joint model: with nobody holding the leader, the MuJoCo pair sinks on
+# θ6 under wrist gravity the model of eqs. (9)–(16) leaves out, until the angle limit trips SAFE.
+"$device" --pty --plant model >"$work/model.out" 2>&1 &
+pids+=($!)
+sil=$(pty_of "$work/model.out" 'serial link on ')
+out=$("$turner" logs --serial "$sil" --out "$work/teleop.h5" --seconds 1 --mode teleop)
+grep -qP "recorded ([1-9][0-9]+) samples \(\1 with the leader\)" <<<"$out" || fail "teleop samples lack the leader: $out"
+"$turner" mode teleop --serial "$sil" | grep -q "now in teleop" || fail "teleop not entered"
+if "$turner" mode autonomous --serial "$sil" 2>"$work/err" >/dev/null; then fail "autonomous entered from teleop"; fi
+grep -q "cannot go from teleop to autonomous" "$work/err" || fail "unexpected: $(cat "$work/err")"
+"$turner" mode safe --serial "$sil" >/dev/null
+if "$turner" mode teleop --serial "$sil" 2>"$work/err" >/dev/null; then fail "SAFE was left for teleop"; fi
+grep -q "latched in SAFE (commanded by the host)" "$work/err" || fail "unexpected: $(cat "$work/err")"
+"$turner" mode idle --serial "$sil" | grep -q "now in idle" || fail "idle did not clear SAFE"
 
 "$turner" logs --serial "$sil" --out "$work/hold.h5" --seconds 2 >/dev/null &
 holder=$!

@@ -1,8 +1,10 @@
 // The device's operating modes and why it is in SAFE, as both ends name them.
-//   idle        the follower holds its pose (eq. 4 towards it), the leader is free: gravity
-//               compensated and damped; the only mode in which a model is activated
+//   idle        both arms hold their pose: the follower by eq. (4) towards it, the leader by
+//               position control (eq. 5 with the DOB); the only mode in which a model is
+//               activated
 //   teleop      four-channel bilateral control of the pair, eqs. (3)–(4), recorded
-//   autonomous  the S2SM model's leader prediction drives the follower through eq. (4)
+//   autonomous  the S2SM model's leader prediction drives the follower through eq. (4); the
+//               leader arm is held
 //   safe        both arms gravity compensated and damped, latched until an explicit idle
 #pragma once
 

@@ -16,10 +16,10 @@
 #include <cstring>
 
 #include "turner/control/bilateral_controller.hpp"
+#include "turner/firmware/arm_laws.hpp"
 #include "turner/firmware/autonomous_policy.hpp"
 #include "turner/firmware/device_engine.hpp"
 #include "turner/firmware/model_store.hpp"
-#include "turner/firmware/safe_law.hpp"
 #include "turner/firmware/transport.hpp"
 #include "turner/hal/joint_bus.hpp"
 #include "turner/hal/tick_clock.hpp"
@@ -51,11 +51,11 @@ class Application {
   // joints do not answer.
   bool start() {
     store_.boot();
-    safe_.configure(controller_.config());
+    laws_.configure(controller_.config());
     if (!bus_.read_angles(hal::Arm::leader, theta_leader_) || !bus_.read_angles(hal::Arm::follower, theta_follower_)) {
       return false;
     }
-    safe_.reset(theta_leader_, theta_follower_);
+    laws_.reset(theta_leader_, theta_follower_);
     enter(wire::Mode::idle);
     last_period_ = clock_.periods();
     return true;
@@ -125,11 +125,12 @@ class Application {
     silent_ticks_ = 0;
     theta_leader_ = leader;
     theta_follower_ = follower;
-    safe_.update(hal::Arm::leader, leader, applied_leader_);
-    safe_.update(hal::Arm::follower, follower, applied_follower_);
+    laws_.update(hal::Arm::leader, leader, applied_leader_);
+    laws_.update(hal::Arm::follower, follower, applied_follower_);
 
-    PerJoint<float> tau_leader = safe_.torque(hal::Arm::leader);
-    PerJoint<float> tau_follower = safe_.torque(hal::Arm::follower);
+    PerJoint<float> tau_leader = mode_ == wire::Mode::safe ? laws_.safe_torque(hal::Arm::leader)
+                                                             : laws_.hold_torque(hal::Arm::leader, leader_hold_);
+    PerJoint<float> tau_follower = laws_.safe_torque(hal::Arm::follower);
     control::LimitReport leader_limits{}, follower_limits{};
     switch (mode_) {
       case wire::Mode::idle: {
@@ -179,7 +180,7 @@ class Application {
     s.mode = mode_;
     // The leader of an episode: the operator's arm in teleop, the model's command in autonomous.
     s.has_leader = mode_ == wire::Mode::teleop || mode_ == wire::Mode::autonomous;
-    s.follower = mode_ == wire::Mode::safe ? safe_.response(hal::Arm::follower) : controller_.step().follower.response;
+    s.follower = mode_ == wire::Mode::safe ? laws_.response(hal::Arm::follower) : controller_.step().follower.response;
     s.leader = mode_ == wire::Mode::teleop ? controller_.step().leader.response : policy_.command();
     if (link_.send_telemetry(s, now_ms)) {
       ++telemetry_sent_;
@@ -193,6 +194,7 @@ class Application {
       case wire::Mode::idle:
         controller_.reset(theta_leader_, theta_follower_);
         hold_ = control::ArmResponse{theta_follower_, {}, {}};
+        leader_hold_ = theta_leader_;
         break;
       case wire::Mode::teleop:
         controller_.reset(theta_leader_, theta_follower_);
@@ -365,12 +367,13 @@ class Application {
   const Clock& clock_;
   control::BilateralController& controller_;
   AutonomousPolicy<DeviceEngine> policy_;
-  SafeLaw safe_;
+  ArmLaws laws_;
   wire::DeviceKind kind_;
 
   wire::Mode mode_ = wire::Mode::idle;
   wire::SafeReason safe_reason_ = wire::SafeReason::none;
-  control::ArmResponse hold_{};
+  control::ArmResponse hold_{};    // the follower's command in idle
+  PerJoint<float> leader_hold_{};  // where the leader is held outside teleop
   PerJoint<float> theta_leader_{}, theta_follower_{};
   PerJoint<float> applied_leader_{}, applied_follower_{};
   bool task_set_ = false;
