@@ -11,3 +11,7 @@ turner_host_code(turner-bench-nn-training)
 add_executable(turner-bench-nn-inference nn_inference_benchmark.cpp)
 target_link_libraries(turner-bench-nn-inference PRIVATE turner_common benchmark::benchmark)
 turner_host_code(turner-bench-nn-inference)
+
+add_executable(turner-bench-sil sil_trial_benchmark.cpp)
+target_link_libraries(turner-bench-sil PRIVATE turner_sil benchmark::benchmark)
+turner_host_code(turner-bench-sil)

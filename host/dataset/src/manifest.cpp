@@ -36,33 +36,43 @@ Manifest Manifest::load(const std::filesystem::path& folder) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + " is not valid JSON: " + e.what());
   }
-  if (j.value("format", "") != "turner-dataset") throw std::runtime_error(path.string() + " is not a turner dataset manifest");
-  if (j.value("format_version", 0) != kFormatVersion) {
-    throw std::runtime_error(path.string() + " has format_version " + std::to_string(j.value("format_version", 0)) +
+  if (!j.is_object() || !j.contains("format") || j["format"] != "turner-dataset") {
+    throw std::runtime_error(path.string() + " is not a turner dataset manifest");
+  }
+  if (!j.contains("format_version") || !j["format_version"].is_number_integer() || j["format_version"] != kFormatVersion) {
+    throw std::runtime_error(path.string() + " has format_version " +
+                             (j.contains("format_version") ? j["format_version"].dump() : std::string("(none)")) +
                              "; this turner reads version " + std::to_string(kFormatVersion));
   }
-  std::size_t index = 0;
-  for (const nlohmann::json& e : j.at("episodes")) {
-    ManifestEntry entry;
-    entry.id = field<std::string>(e, "id", index);
-    entry.file = field<std::string>(e, "file", index);
-    const std::string split = field<std::string>(e, "split", index);
-    if (split != "train" && split != "validation") {
-      throw std::runtime_error("manifest entry " + entry.id + ": split must be train or validation, not '" + split + "'");
+  if (!j.contains("episodes") || !j["episodes"].is_array()) {
+    throw std::runtime_error(path.string() + " has no 'episodes' list");
+  }
+  try {
+    std::size_t index = 0;
+    for (const nlohmann::json& e : j["episodes"]) {
+      ManifestEntry entry;
+      entry.id = field<std::string>(e, "id", index);
+      entry.file = field<std::string>(e, "file", index);
+      const std::string split = field<std::string>(e, "split", index);
+      if (split != "train" && split != "validation") {
+        throw std::runtime_error("manifest entry " + entry.id + ": split must be train or validation, not '" + split + "'");
+      }
+      entry.split = split == "train" ? Split::train : Split::validation;
+      entry.source = field<std::string>(e, "source", index);
+      entry.object = field<std::string>(e, "object", index);
+      entry.mass_kg = field<double>(e, "mass_kg", index);
+      entry.position = field<std::string>(e, "position", index);
+      entry.command_x_m = field<double>(e, "command_x_m", index);
+      entry.command_y_m = field<double>(e, "command_y_m", index);
+      entry.command_T_s = field<double>(e, "command_T_s", index);
+      entry.success = field<bool>(e, "success", index);
+      entry.completion_time_s = field<double>(e, "completion_time_s", index);
+      entry.round = field<int>(e, "round", index);
+      m.entries_.push_back(entry);
+      ++index;
     }
-    entry.split = split == "train" ? Split::train : Split::validation;
-    entry.source = field<std::string>(e, "source", index);
-    entry.object = field<std::string>(e, "object", index);
-    entry.mass_kg = field<double>(e, "mass_kg", index);
-    entry.position = field<std::string>(e, "position", index);
-    entry.command_x_m = field<double>(e, "command_x_m", index);
-    entry.command_y_m = field<double>(e, "command_y_m", index);
-    entry.command_T_s = field<double>(e, "command_T_s", index);
-    entry.success = field<bool>(e, "success", index);
-    entry.completion_time_s = field<double>(e, "completion_time_s", index);
-    entry.round = field<int>(e, "round", index);
-    m.entries_.push_back(entry);
-    ++index;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
   }
   return m;
 }

@@ -1,4 +1,4 @@
-// The MuJoCo world of the SIL plant: both arms, the scene and one object, stepped at 1 ms.
+// The MuJoCo world of the SIL plant: both arms, the scene and one object, stepped at 2 ms.
 // Joint torques go in as motor commands; the operator's hand acts on the leader's joints as
 // applied generalised forces. Everything read here is ground truth; what the firmware sees
 // passes through the servo model (servo.hpp).

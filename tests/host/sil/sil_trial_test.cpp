@@ -1,0 +1,131 @@
+// The SIL world end to end: one demonstration from the paper's set, judged by the cameras and
+// the θ2 torque, checked against what only the simulation knows; and the inputs it refuses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "turner/dataset/episode_file.hpp"
+#include "turner/sil/demonstration.hpp"
+#include "turner/sil/demonstration_set.hpp"
+#include "turner/sil/task_plan.hpp"
+#include "turner/sil/world.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace turner::sil;
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+DemonstrationCondition condition(GridPosition where, double T, double mass_kg, int trial) {
+  for (const DemonstrationCondition& c : paper_demonstration_set()) {
+    if (c.position == where && c.commanded_T_s == T && c.object.mass_kg == mass_kg && c.trial == trial) return c;
+  }
+  throw std::logic_error("no such condition in the paper's set");
+}
+
+TEST(SilScene, RefusesObjectsOffThePlateAndUnknownObjects) {
+  World world(default_object(ObjectKind::pancake));
+  const turner::PerJoint<double> rest{};
+  EXPECT_THROW(world.reset(rest, rest, {0.45, 0.14}, 0.0), std::invalid_argument);  // over the rim
+  EXPECT_THROW(world.reset(rest, rest, {1.0, 0.0}, 0.0), std::invalid_argument);
+  try {
+    (void)parse_object("crepe");
+    ADD_FAILURE() << "an unknown object was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pancake"), std::string::npos) << "the message lists the known objects";
+  }
+  EXPECT_THROW((void)object_spec(ObjectKind::pancake, 0.0), std::invalid_argument);
+  EXPECT_FALSE(parse_position("middle").has_value());
+  EXPECT_EQ(parse_position("upper_left"), GridPosition::upper_left);
+}
+
+TEST(SilScene, ThePlanRefusesCompletionTimesItCannotMeet) {
+  OperatorStyle style{};
+  style.put_time_s = 1.0;
+  EXPECT_THROW(TaskPlan(grid_position(GridPosition::center), style), std::invalid_argument);
+  style.put_time_s = 30.0;
+  EXPECT_THROW(TaskPlan(grid_position(GridPosition::center), style), std::invalid_argument);
+  style.put_time_s = 8.0;
+  EXPECT_THROW(TaskPlan(PlanarPosition{0.0, 0.0}, style), std::invalid_argument);
+  const TaskPlan plan(grid_position(GridPosition::center), style);
+  EXPECT_EQ(plan.phase(plan.put_time_s() + 0.01), TaskPhase::put);
+}
+
+TEST(SilScene, TheDemonstrationSetIsThePapers) {
+  const auto set = paper_demonstration_set();
+  ASSERT_EQ(set.size(), 48u);
+  int train = 0;
+  for (const auto& c : set) train += c.split == turner::dataset::Split::train ? 1 : 0;
+  EXPECT_EQ(train, 24);
+  // Seeds depend on the id alone.
+  EXPECT_EQ(episode_seed(1, episode_id(set[5])), episode_seed(1, episode_id(set[5])));
+  EXPECT_NE(episode_seed(1, episode_id(set[5])), episode_seed(1, episode_id(set[6])));
+  EXPECT_NE(episode_seed(1, episode_id(set[5])), episode_seed(2, episode_id(set[5])));
+}
+
+TEST(SilDemonstration, SucceedsAndItsMeasurementsAgreeWithTheSimulation) {
+  const DemonstrationCondition c = condition(GridPosition::upper_left, 8.0, 0.03, 1);
+  const DemonstrationSpec spec = to_spec(c, 1);
+  const fs::path dir = fs::temp_directory_path() / "turner_sil_trial_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  turner::dataset::Episode e;
+  {
+    SilSession session(c.object);
+    EXPECT_LT(session.calibration().rms_residual_m(), 0.5e-3);
+    e = session.demonstrate(spec);
+    write_episode(e, dir / "a.h5");
+  }
+  ASSERT_TRUE(e.truth.has_value());
+  // The cameras' judgement agrees with the object's state in the simulation.
+  EXPECT_TRUE(e.success);
+  EXPECT_TRUE(e.truth->object_on_tray);
+  // The plate camera finds the object where it really was.
+  EXPECT_NEAR(e.command.x_m, e.truth->x_m, 2e-3);
+  EXPECT_NEAR(e.command.y_m, e.truth->y_m, 2e-3);
+  // t_f is found, near the commanded T (the operator's own error is a few tenths of a second)
+  // and near the moment the object meets the tray.
+  ASSERT_GT(e.measured_completion_time_s, 0.0);
+  EXPECT_NEAR(e.measured_completion_time_s, 8.0, 1.0);
+  ASSERT_GT(e.truth->object_tray_contact_s, 0.0);
+  EXPECT_NEAR(e.measured_completion_time_s, e.truth->object_tray_contact_s, 0.25);
+  EXPECT_EQ(e.leader.size(), e.follower.size());
+  EXPECT_GT(static_cast<double>(e.leader.size()) / e.rate_hz, 9.0);
+  EXPECT_EQ(e.start_image.width, 640);
+  EXPECT_EQ(e.end_image.height, 480);
+
+  // The same seed in a fresh session gives the same file, byte for byte.
+  {
+    SilSession session(c.object);
+    write_episode(session.demonstrate(spec), dir / "b.h5");
+  }
+  EXPECT_EQ(contents(dir / "a.h5"), contents(dir / "b.h5"));
+  fs::remove_all(dir);
+}
+
+TEST(SilDemonstration, AnOperatorWhoNeverMovesFailsAndNoCompletionTimeIsFound) {
+  const DemonstrationCondition c = condition(GridPosition::lower_right, 4.0, 0.09, 1);
+  DemonstrationSpec spec = to_spec(c, 1);
+  SilSession session(c.object);
+  // Planned for real, then held at its start pose for 4 s.
+  OperatorStyle style{};
+  style.put_time_s = 4.0;
+  const JointTrajectory planned = plan_joint_motion(TaskPlan(spec.position, style), session.kinematics(), 1.0);
+  const JointTrajectory still(0.01, std::vector<turner::PerJoint<double>>(400, planned.start()));
+  spec.replay = &still;
+  const turner::dataset::Episode e = session.demonstrate(spec);
+  EXPECT_FALSE(e.success);
+  ASSERT_TRUE(e.truth.has_value());
+  EXPECT_FALSE(e.truth->object_on_tray);
+  EXPECT_LT(e.truth->object_tray_contact_s, 0.0);
+  EXPECT_LT(e.measured_completion_time_s, 0.0);
+}
+
+}  // namespace
