@@ -19,6 +19,7 @@ add_library(turner_common STATIC
   src/wire/cobs.cpp
   src/wire/device_error.cpp
   src/wire/isotp.cpp
+  src/wire/joint_fault.cpp
   src/wire/messages.cpp
   src/wire/mode.cpp
   src/wire/serial_frame.cpp

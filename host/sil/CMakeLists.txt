@@ -4,11 +4,13 @@ add_library(turner_sil STATIC
   src/cameras.cpp
   src/demonstration.cpp
   src/demonstration_set.cpp
+  src/dynamixel_rig.cpp
   src/kinematics.cpp
   src/mjcf.cpp
   src/operator.cpp
   src/scene.cpp
   src/servo.cpp
+  src/servo_emulator.cpp
   src/sil_config.cpp
   src/survey.cpp
   src/task_plan.cpp
@@ -16,6 +18,6 @@ add_library(turner_sil STATIC
 )
 target_include_directories(turner_sil PUBLIC include)
 find_library(TURNER_EGL_LIBRARY EGL REQUIRED)
-target_link_libraries(turner_sil PUBLIC turner_common turner_hal turner_hal_sil turner_firmware turner_mujoco turner_vision turner_dataset
+target_link_libraries(turner_sil PUBLIC turner_common turner_hal turner_hal_sil turner_hal_dynamixel turner_firmware turner_mujoco turner_vision turner_dataset
                       PRIVATE fmt::fmt Eigen3::Eigen ${TURNER_EGL_LIBRARY})
 turner_host_code(turner_sil)

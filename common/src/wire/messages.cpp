@@ -72,6 +72,8 @@ std::size_t encode(const Status& m, std::span<std::uint8_t> out) {
   w.u8(m.task_set ? 1 : 0).f32(m.task.x_m).f32(m.task.y_m).f32(m.task.completion_time_s);
   w.u32(m.ticks).u32(m.overruns).u32(m.worst_tick_us).u16(m.decimation);
   w.u32(m.telemetry_sent).u32(m.telemetry_dropped).u32(m.link_errors).u32(m.upload_received).u32(m.rollbacks);
+  const JointFault& f = m.joint_fault;
+  w.u8(static_cast<std::uint8_t>(f.kind)).u8(f.arm).u8(f.joint).u8(f.servo_id).u8(f.code).u32(m.bus_cycle_us);
   return finish(w);
 }
 
@@ -178,7 +180,16 @@ std::optional<Status> decode_status(std::span<const std::uint8_t> message) {
   m.link_errors = r->u32();
   m.upload_received = r->u32();
   m.rollbacks = r->u32();
-  if (!r->exhausted() || !valid_mode(mode)) return std::nullopt;
+  const std::uint8_t fault_kind = r->u8();
+  m.joint_fault.kind = static_cast<JointFaultKind>(fault_kind);
+  m.joint_fault.arm = r->u8();
+  m.joint_fault.joint = r->u8();
+  m.joint_fault.servo_id = r->u8();
+  m.joint_fault.code = r->u8();
+  m.bus_cycle_us = r->u32();
+  if (!r->exhausted() || !valid_mode(mode) || fault_kind > static_cast<std::uint8_t>(JointFaultKind::setup_refused)) {
+    return std::nullopt;
+  }
   m.mode = static_cast<Mode>(mode);
   return m;
 }

@@ -22,6 +22,7 @@ const char* safe_reason_text(SafeReason r) {
     case SafeReason::torque_limit: return "a joint torque stayed at its limit";
     case SafeReason::overruns: return "control ticks repeatedly missed their deadline";
     case SafeReason::joints_silent: return "the joints stopped answering";
+    case SafeReason::servo_fault: return "a servo reported an error";
   }
   return "unknown";
 }

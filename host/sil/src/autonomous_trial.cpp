@@ -11,6 +11,7 @@
 #include "turner/hal/ram_flash.hpp"
 #include "turner/hal/sil/packet_pipe.hpp"
 #include "turner/nn/float_lstm.hpp"
+#include "turner/sil/dynamixel_rig.hpp"
 #include "turner/sil/sil_config.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 #include "turner/sil/task_plan.hpp"
@@ -62,9 +63,9 @@ struct AutonomousDevice::Parts {
 
 namespace {
 
-template <typename Engine>
+template <typename Engine, typename Rig>
 class Device final : public AutonomousDevice::Parts {
-  using App = firmware::Application<SilJointBus, hal::sil::PacketPipe, hal::RamFlash, hal::sil::ManualClock, Engine>;
+  using App = firmware::Application<typename Rig::Bus, hal::sil::PacketPipe, hal::RamFlash, hal::sil::ManualClock, Engine>;
   using Store = typename App::Store;
 
  public:
@@ -73,12 +74,13 @@ class Device final : public AutonomousDevice::Parts {
         slot_bytes_(slot_bytes),
         memory_(firmware::kSlotCount * slot_bytes, 0xFF),
         flash_(memory_, kSectorBytes),
-        bus_(session.world(), crane_x7_servos()),
+        rig_(session.world(), crane_x7_servos()),
         engine_(std::make_unique<Engine>()),
         home_(home_posture(session.kinematics())) {
     if (const auto error = controller_.configure(session.controller_config())) {
       throw std::logic_error("the SIL controller configuration was refused");
     }
+    if constexpr (requires { rig_.connect(); }) rig_.connect();
   }
 
   wire::ModelIdentity flash(std::span<const std::uint8_t> blob) override {
@@ -107,7 +109,7 @@ class Device final : public AutonomousDevice::Parts {
   AutonomousOutcome run(SilSession& session, const AutonomousSpec& spec) override {
     World& world = session.world();
     world.reset(home_, home_, spec.position, spec.object_yaw_rad);
-    bus_.reset();
+    rig_.reset();
     dataset::Episode e;
     e.id = spec.id;
     e.source = dataset::EpisodeSource::autonomous;
@@ -142,6 +144,7 @@ class Device final : public AutonomousDevice::Parts {
     for (std::size_t k = 0; k < ticks && app_->mode() == wire::Mode::autonomous; ++k) {
       ++clock_.period;
       clock_.us += firmware::kPeriod_us;
+      rig_.begin_period();
       app_->tick();
       if (k % kHeartbeatTicks == 0) ask([](auto out) { return wire::encode_bare(wire::MessageType::heartbeat, out); });
       app_->poll();
@@ -154,7 +157,7 @@ class Device final : public AutonomousDevice::Parts {
         detector.update(t, s.follower.theta[joint(1)], s.follower.tau[joint(2)]);
       }
       pipe_.telemetry.clear();
-      bus_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+      rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
       if (truth.object_tray_contact_s < 0.0 && world.object_touches_tray()) truth.object_tray_contact_s = world.time() - t0;
     }
     AutonomousOutcome out;
@@ -162,14 +165,17 @@ class Device final : public AutonomousDevice::Parts {
     out.final_mode = status.mode;
     out.safe_reason = status.safe_reason;
     out.overruns = status.overruns;
+    out.joint_fault = status.joint_fault;
+    out.bus_cycle_us = status.bus_cycle_us;
     // The arms come to rest (held, or in SAFE's damping) before the end image.
     ask([](auto o) { return wire::encode_set_mode(wire::Mode::idle, o); });
     for (int k = 0; k < 150; ++k) {
       ++clock_.period;
       clock_.us += firmware::kPeriod_us;
+      rig_.begin_period();
       app_->tick();
       app_->poll();
-      bus_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+      rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
     }
     truth.object_on_tray = world.object_rests_on_tray();
     e.truth = truth;
@@ -207,7 +213,8 @@ class Device final : public AutonomousDevice::Parts {
   void boot() {
     app_.reset();
     store_ = std::make_unique<Store>(flash_, slot_bytes_, *engine_, capacity_);
-    app_ = std::make_unique<App>(bus_, pipe_, *store_, *engine_, clock_, controller_, wire::DeviceKind::sil);
+    app_ = std::make_unique<App>(rig_.bus(), pipe_, *store_, *engine_, clock_, controller_, wire::DeviceKind::sil);
+    rig_.begin_period();
     if (!app_->start()) throw std::runtime_error("the SIL arms did not report their angles");
   }
 
@@ -235,7 +242,7 @@ class Device final : public AutonomousDevice::Parts {
   hal::RamFlash flash_;
   hal::sil::PacketPipe pipe_;
   hal::sil::ManualClock clock_;
-  SilJointBus bus_;
+  Rig rig_;
   control::BilateralController controller_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Store> store_;
@@ -244,20 +251,27 @@ class Device final : public AutonomousDevice::Parts {
   std::uint8_t sequence_ = 0;
 };
 
+template <typename Engine>
+std::unique_ptr<AutonomousDevice::Parts> make_device(SilSession& session, JointPath joints, const nn::ModelDims& capacity,
+                                                     std::size_t slot_bytes) {
+  if (joints == JointPath::dynamixel) return std::make_unique<Device<Engine, DynamixelRig>>(session, capacity, slot_bytes);
+  return std::make_unique<Device<Engine, SilRig>>(session, capacity, slot_bytes);
+}
+
 }  // namespace
 
-AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model)
+AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model, JointPath joints)
     : session_(session) {
   const bool embedded = model.layers <= firmware::kEngineCapacity.layers && model.units <= firmware::kEngineCapacity.units;
   const bool fixed = path == InferencePath::fixed_point;
   // The paper's 8 × 200 model: about 1.3 MB in int8, 5 MB in float.
   constexpr std::size_t kLargeSlotBytes = 32 * kSlotBytes;
   if (embedded) {
-    if (fixed) parts_ = std::make_unique<Device<firmware::DeviceEngine>>(session, firmware::kEngineCapacity, kSlotBytes);
-    else parts_ = std::make_unique<Device<FloatEngine>>(session, firmware::kEngineCapacity, kFloatSlotBytes);
+    if (fixed) parts_ = make_device<firmware::DeviceEngine>(session, joints, firmware::kEngineCapacity, kSlotBytes);
+    else parts_ = make_device<FloatEngine>(session, joints, firmware::kEngineCapacity, kFloatSlotBytes);
   } else {
-    if (fixed) parts_ = std::make_unique<Device<LargeFixedEngine>>(session, kLargest, kLargeSlotBytes);
-    else parts_ = std::make_unique<Device<LargeFloatEngine>>(session, kLargest, kLargeSlotBytes);
+    if (fixed) parts_ = make_device<LargeFixedEngine>(session, joints, kLargest, kLargeSlotBytes);
+    else parts_ = make_device<LargeFloatEngine>(session, joints, kLargest, kLargeSlotBytes);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "turner/firmware/teleop_loop.hpp"
+#include "turner/sil/dynamixel_rig.hpp"
 #include "turner/sil/sil_config.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 #include "turner/sil/task_plan.hpp"
@@ -120,6 +121,17 @@ vision::Image SilSession::capture(CameraView view) {
 }
 
 dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
+  SilRig rig(*world_, crane_x7_servos());
+  return demonstrate_on(spec, rig);
+}
+
+dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig) {
+  rig.reset();
+  return demonstrate_on(spec, rig);
+}
+
+template <typename Rig>
+dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& rig) {
   if (spec.object.kind != world_->object().kind || spec.object.mass_kg != world_->object().mass_kg) {
     throw std::invalid_argument("demonstration " + spec.id + " asks for another object than this session's");
   }
@@ -160,8 +172,8 @@ dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
     }
   }
 
-  SilJointBus bus(*world_, crane_x7_servos());
-  firmware::TeleopLoop loop(bus, *controller_);
+  firmware::TeleopLoop loop(rig.bus(), *controller_);
+  rig.begin_period();
   if (!loop.start()) throw std::runtime_error("demonstration " + spec.id + ": the arms did not report their angles");
   task::CompletionTimeDetector detector(sil_completion_time_parameters());
   dataset::Episode::Truth truth{spec.position.x_m, spec.position.y_m, -1.0, false};
@@ -171,12 +183,16 @@ dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
   e.follower.reserve(ticks);
   for (std::size_t k = 0; k < ticks; ++k) {
     const double t = static_cast<double>(k) * kPeriod_s;
-    loop.tick();
+    if (k > 0) rig.begin_period();
+    if (const firmware::TickStatus status = loop.tick(); status == firmware::TickStatus::angles_missing) {
+      throw std::runtime_error("demonstration " + spec.id + ": the arms' angles did not arrive at period " +
+                               std::to_string(k));
+    }
     const control::BilateralStep& step = loop.step();
     e.leader.push_back(step.leader.response);
     e.follower.push_back(step.follower.response);
     detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)], step.follower.response.tau[joint(2)]);
-    bus.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
+    rig.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
       return human.torque(time, q, qd);
     });
     if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray()) truth.object_tray_contact_s = world_->time();

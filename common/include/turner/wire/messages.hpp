@@ -1,4 +1,5 @@
-// The messages of the device protocol, version 1. Every request from the host gets exactly
+// The messages of the device protocol, version 2 (2 added the joint fault and the bus cycle
+// to the status). Every request from the host gets exactly
 // one reply packet carrying the request's sequence number: its own reply type, ack, or
 // error. Telemetry flows from the device unasked (telemetry.hpp).
 //
@@ -21,6 +22,7 @@
 #include <span>
 
 #include "turner/wire/device_error.hpp"
+#include "turner/wire/joint_fault.hpp"
 #include "turner/wire/mode.hpp"
 #include "turner/wire/protocol.hpp"
 
@@ -96,6 +98,8 @@ struct Status {
   std::uint32_t link_errors = 0;        // frames dropped by CRC, stuffing or ISO-TP
   std::uint32_t upload_received = 0;    // bytes of the upload in progress
   std::uint32_t rollbacks = 0;          // models that failed probation and were replaced
+  JointFault joint_fault;               // the servo fault behind SAFE, or the current one
+  std::uint32_t bus_cycle_us = 0;       // the joint bus's worst cycle; 0 for buses without one
 };
 
 struct UploadBegin {

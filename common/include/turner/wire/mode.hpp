@@ -23,6 +23,7 @@ enum class SafeReason : std::uint8_t {
   torque_limit = 5,     // a torque held at its limit for too long
   overruns = 6,         // control ticks repeatedly missed their deadline
   joints_silent = 7,    // the joint bus stopped answering
+  servo_fault = 8,      // a servo reported a hardware or instruction error (Status::joint_fault)
 };
 
 const char* mode_name(Mode m);

@@ -9,10 +9,11 @@
 
 namespace turner::wire {
 
-// Version 1 is the only one so far; a host offers a range in hello and the device picks the
-// highest both know, or refuses with version_unsupported.
-inline constexpr std::uint8_t kProtocolVersion = 1;
-inline constexpr std::uint8_t kOldestProtocolVersion = 1;
+// A host offers a range in hello and the device picks the highest both know, or refuses with
+// version_unsupported. Version 2 grew the status reply (joint fault, bus cycle); a version 1
+// status no longer decodes, so 1 is not offered any more.
+inline constexpr std::uint8_t kProtocolVersion = 2;
+inline constexpr std::uint8_t kOldestProtocolVersion = 2;
 
 // Upload chunks: 1 KiB on serial (a frame error costs one resend of 1 KiB), 2 KiB on CAN
 // (ISO-TP's 12-bit length allows 4095; 2 KiB keeps a lost PDU cheap at 87 % efficiency).

@@ -7,8 +7,11 @@
 // than the period, or periods that passed without a tick, count as overruns; the worst tick
 // time is kept. SAFE is entered on link loss in autonomous (kLinkTimeoutTicks), a bad model
 // output, a joint fault, a torque held at its limit (kSaturatedTicksToSafe), kLateTicksToSafe
-// late ticks in a row while an arm is being driven, or a silent joint bus; only an explicit
-// idle leaves it.
+// late ticks in a row while an arm is being driven, a silent joint bus (kSilentTicksToSafe
+// periods without both arms' angles), or a servo that reports an error (at the tick that
+// reads it); only an explicit idle leaves it. A bus that names its servos puts the servo
+// and the fault into the status. Once in SAFE with the angles missing, both arms get the
+// gravity torque at their last angles: the servos would otherwise hold the last command.
 //
 // Memory: everything inside the object (about 3 KB plus the transport); no call allocates.
 #pragma once
@@ -113,6 +116,8 @@ class Application {
     s.link_errors = link_.errors();
     s.upload_received = store_.received();
     s.rollbacks = store_.rollbacks();
+    s.joint_fault = joint_fault();
+    if constexpr (hal::MeasuresBusCycle<Bus>) s.bus_cycle_us = bus_.worst_cycle_us();
     return s;
   }
 
@@ -121,11 +126,24 @@ class Application {
  private:
   void run_mode() {
     PerJoint<float> leader{}, follower{};
-    if (!bus_.read_angles(hal::Arm::leader, leader) || !bus_.read_angles(hal::Arm::follower, follower)) {
+    // Both arms are read, so that either bus can name its silent servo.
+    const bool leader_read = bus_.read_angles(hal::Arm::leader, leader);
+    const bool follower_read = bus_.read_angles(hal::Arm::follower, follower);
+    if (!leader_read || !follower_read) {
       if (++silent_ticks_ >= kSilentTicksToSafe) enter_safe(wire::SafeReason::joints_silent);
+      if (mode_ == wire::Mode::safe && silent_ticks_ >= kSilentTicksToSafe) {
+        bus_.write_torques(hal::Arm::leader, laws_.gravity_torque(hal::Arm::leader));
+        bus_.write_torques(hal::Arm::follower, laws_.gravity_torque(hal::Arm::follower));
+      }
       return;
     }
     silent_ticks_ = 0;
+    if constexpr (hal::ReportsJointFaults<Bus>) {
+      const wire::JointFaultKind k = bus_.fault().kind;
+      if (k == wire::JointFaultKind::hardware_error || k == wire::JointFaultKind::instruction_error) {
+        enter_safe(wire::SafeReason::servo_fault);
+      }
+    }
     theta_leader_ = leader;
     theta_follower_ = follower;
     laws_.update(hal::Arm::leader, leader, applied_leader_);
@@ -209,7 +227,12 @@ class Application {
       case wire::Mode::safe:
         break;
     }
-    if (m != wire::Mode::safe) safe_reason_ = wire::SafeReason::none;
+    if (m != wire::Mode::safe) {
+      safe_reason_ = wire::SafeReason::none;
+      safe_fault_ = wire::JointFault{};
+      // Leaving SAFE forgets the servo errors; one that persists is reported again at once.
+      if constexpr (hal::ReportsJointFaults<Bus>) bus_.clear_fault();
+    }
     mode_ = m;
     saturated_ticks_ = 0;
     late_in_row_ = 0;
@@ -219,6 +242,14 @@ class Application {
     if (mode_ == wire::Mode::safe) return;
     enter(wire::Mode::safe);
     safe_reason_ = reason;
+    if constexpr (hal::ReportsJointFaults<Bus>) safe_fault_ = bus_.fault();
+  }
+
+  // The fault that put the device in SAFE while it is there, else the bus's current one.
+  [[nodiscard]] wire::JointFault joint_fault() const {
+    if (mode_ == wire::Mode::safe) return safe_fault_;
+    if constexpr (hal::ReportsJointFaults<Bus>) return bus_.fault();
+    return wire::JointFault{};
   }
 
   std::optional<wire::DeviceError> request_mode(wire::Mode m) {
@@ -375,6 +406,7 @@ class Application {
 
   wire::Mode mode_ = wire::Mode::idle;
   wire::SafeReason safe_reason_ = wire::SafeReason::none;
+  wire::JointFault safe_fault_{};
   control::ArmResponse hold_{};    // the follower's command in idle
   PerJoint<float> leader_hold_{};  // where the leader is held outside teleop
   PerJoint<float> theta_leader_{}, theta_follower_{};

@@ -56,6 +56,12 @@ class ArmLaws {
     return limited(tau);
   }
 
+  // The gravity terms at the last angles alone: what an arm gets when its angles stopped
+  // arriving (no velocity to damp with, no position to hold).
+  [[nodiscard]] PerJoint<float> gravity_torque(hal::Arm arm) const {
+    return limited(control::model_torque(model(arm), response(arm).theta, PerJoint<float>{}));
+  }
+
   [[nodiscard]] PerJoint<float> hold_torque(hal::Arm arm, const PerJoint<float>& pose) const {
     const control::ArmModel& m = model(arm);
     const control::ArmResponse& r = response(arm);

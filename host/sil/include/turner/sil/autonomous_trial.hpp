@@ -25,6 +25,9 @@ namespace turner::sil {
 
 // The fixed-point engine the device carries, or the float engine for comparison.
 enum class InferencePath : std::uint8_t { fixed_point, float32 };
+// How the firmware reaches the arms: the SIL joint bus, or its Dynamixel driver against
+// emulated servos over pseudo-terminals (DynamixelRig).
+enum class JointPath : std::uint8_t { sil, dynamixel };
 
 struct AutonomousSpec {
   std::string id;
@@ -39,6 +42,8 @@ struct AutonomousOutcome {
   wire::Mode final_mode = wire::Mode::idle;
   wire::SafeReason safe_reason = wire::SafeReason::none;
   std::uint32_t overruns = 0;
+  wire::JointFault joint_fault;     // from the device's status at the end of the run
+  std::uint32_t bus_cycle_us = 0;   // the joint bus's worst cycle (Dynamixel path)
   // Where the object ended, from the simulation (for the report's failure analysis, never for
   // labels): "tray" (lying on it, the blade possibly still touching it), "plate" (never carried
   // off), "turner" (still on the blade), "dropped" (anywhere else),
@@ -55,7 +60,8 @@ class AutonomousDevice {
   // The device on the session's arms; it outlives its trials, its flash with it. Models up
   // to the embedded capacity run on the device's own engine; larger ones (the paper's
   // 8 × 200) on the same code at the blob format's full capacity, as a larger board would.
-  AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model = firmware::kEngineCapacity);
+  AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model = firmware::kEngineCapacity,
+                   JointPath joints = JointPath::sil);
   ~AutonomousDevice();
   AutonomousDevice(const AutonomousDevice&) = delete;
   AutonomousDevice& operator=(const AutonomousDevice&) = delete;

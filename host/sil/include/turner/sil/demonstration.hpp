@@ -48,6 +48,8 @@ inline constexpr double kOnTrayHeight_m = 0.03;
 // torque negative in the servos' angle convention; the tray lies at θ1 < −0.45 rad.
 task::CompletionTimeParameters sil_completion_time_parameters();
 
+class DynamixelRig;
+
 class SilSession {
  public:
   // Builds the world for the object and calibrates the plate camera. Throws on a missing
@@ -55,6 +57,9 @@ class SilSession {
   explicit SilSession(const ObjectSpec& object, bool with_cameras = true);
 
   dataset::Episode demonstrate(const DemonstrationSpec& spec);
+  // The same demonstration with the firmware's Dynamixel driver between the controller and
+  // the arms: emulated servos over pseudo-terminals (the rig must be on this session's world).
+  dataset::Episode demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig);
 
   [[nodiscard]] World& world() { return *world_; }
   [[nodiscard]] const control::ControllerConfig& controller_config() const { return config_; }
@@ -74,6 +79,8 @@ class SilSession {
   [[nodiscard]] vision::Image capture(CameraView view);
 
  private:
+  template <typename Rig>
+  dataset::Episode demonstrate_on(const DemonstrationSpec& spec, Rig& rig);
   void calibrate_plate_camera();
   void settle(double seconds);
 

@@ -55,4 +55,23 @@ class SilJointBus {
 
 static_assert(hal::JointBus<SilJointBus>);
 
+// The arms as a trial drives them period by period: begin_period() before the firmware's
+// tick, advance() after it. Here the firmware's bus is the SIL joint bus itself; the
+// DynamixelRig puts the servos' protocol in between.
+class SilRig {
+ public:
+  using Bus = SilJointBus;
+  SilRig(World& world, const ServoParameters& servos) : bus_(world, servos) {}
+  [[nodiscard]] SilJointBus& bus() { return bus_; }
+  void begin_period() {}
+  template <typename Hand>
+  void advance(double period_s, Hand&& hand) {
+    bus_.advance(period_s, hand);
+  }
+  void reset() { bus_.reset(); }
+
+ private:
+  SilJointBus bus_;
+};
+
 }  // namespace turner::sil

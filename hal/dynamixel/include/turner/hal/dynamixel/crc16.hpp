@@ -1,0 +1,14 @@
+// The CRC of Dynamixel Protocol 2.0 packets: CRC-16 with polynomial 0x8005, initial value 0,
+// no reflection, no final XOR (the "CRC-16/BUYPASS" of catalogues), over every byte of the
+// packet as sent (header and stuffing included) up to the CRC field.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace turner::hal::dynamixel {
+
+// Continues a CRC over more bytes: crc16(b, crc16(a)) == crc16(a ++ b).
+std::uint16_t crc16(std::span<const std::uint8_t> bytes, std::uint16_t crc = 0);
+
+}  // namespace turner::hal::dynamixel

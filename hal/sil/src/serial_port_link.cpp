@@ -1,0 +1,93 @@
+#include "turner/hal/sil/serial_port_link.hpp"
+
+#include <fcntl.h>
+#include <linux/serial.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <libserial/SerialPort.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "turner/hal/byte_link.hpp"
+
+namespace turner::hal::sil {
+namespace {
+
+LibSerial::BaudRate baud_rate(std::uint32_t baud) {
+  using B = LibSerial::BaudRate;
+  switch (baud) {
+    case 57600: return B::BAUD_57600;
+    case 115200: return B::BAUD_115200;
+    case 1000000: return B::BAUD_1000000;
+    case 2000000: return B::BAUD_2000000;
+    case 3000000: return B::BAUD_3000000;
+    case 4000000: return B::BAUD_4000000;
+    default:
+      throw std::invalid_argument("baud rate " + std::to_string(baud) +
+                                  " is not one a Dynamixel bus runs at here: use 57600, 115200, 1000000, 2000000, "
+                                  "3000000 (the CRANE-X7's) or 4000000");
+  }
+}
+
+}  // namespace
+
+SerialPortLink::SerialPortLink(const std::string& path, std::uint32_t baud)
+    : path_(path), port_(std::make_unique<LibSerial::SerialPort>()) {
+  const LibSerial::BaudRate rate = baud_rate(baud);
+  if (!std::filesystem::exists(path)) {
+    throw std::runtime_error("no serial device at " + path + ": check the adapter is plugged in and the path");
+  }
+  try {
+    port_->Open(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot open " + path + ": " + e.what() + " (check permissions: the dialout group)");
+  }
+  fd_ = port_->GetFileDescriptor();
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    port_->Close();
+    throw std::runtime_error(path + " is held by another program: stop it and retry");
+  }
+  port_->SetBaudRate(rate);
+  port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+  port_->SetParity(LibSerial::Parity::PARITY_NONE);
+  port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+  port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+  termios t{};
+  tcgetattr(fd_, &t);
+  cfmakeraw(&t);
+  tcsetattr(fd_, TCSANOW, &t);
+  // Low latency where the driver has it (USB serial); a pseudo-terminal refuses, harmlessly.
+  serial_struct ss{};
+  if (ioctl(fd_, TIOCGSERIAL, &ss) == 0) {
+    ss.flags |= ASYNC_LOW_LATENCY;
+    ioctl(fd_, TIOCSSERIAL, &ss);
+  }
+  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+  port_->FlushIOBuffers();
+}
+
+SerialPortLink::~SerialPortLink() {
+  if (port_->IsOpen()) port_->Close();
+}
+
+std::size_t SerialPortLink::read(std::span<std::uint8_t> in) {
+  const ssize_t n = ::read(fd_, in.data(), in.size());
+  if (n <= 0) return 0;
+  bytes_read_ += static_cast<std::uint64_t>(n);
+  return static_cast<std::size_t>(n);
+}
+
+std::size_t SerialPortLink::write(std::span<const std::uint8_t> out) {
+  const ssize_t n = ::write(fd_, out.data(), out.size());
+  if (n <= 0) return 0;
+  bytes_written_ += static_cast<std::uint64_t>(n);
+  return static_cast<std::size_t>(n);
+}
+
+static_assert(ByteLink<SerialPortLink>);
+
+}  // namespace turner::hal::sil
