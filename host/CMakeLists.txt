@@ -34,6 +34,7 @@ add_executable(turner
   turner/trial_command.cpp
   turner/selfsup_command.cpp
   turner/sil_commands.cpp
+  turner/servo_emulator_command.cpp
   turner/status_command.cpp
   turner/teleop_rig_command.cpp
   turner/train_command.cpp

@@ -1,6 +1,7 @@
-// The SIL device's main loop: the firmware application paced by the host clock, its link
-// served between ticks, the plant advanced one control period after each tick (lock-step,
-// as the servos' one-period delay has it).
+// The host device's main loop: the firmware application paced by the host clock, its link
+// served between ticks; begin() starts each period before the tick (a Dynamixel bus reads
+// the servos there) and advance() ends it (the SIL plant moves one control period, in
+// lock-step, as the servos' one-period delay has it).
 #pragma once
 
 #include <poll.h>
@@ -25,8 +26,8 @@ struct DeviceParts {
   const std::atomic<bool>& stop;
 };
 
-template <hal::JointBus Bus, firmware::Transport Link, typename Advance>
-int run_device(Bus& bus, Advance advance, Link& link, int link_fd, const DeviceParts& parts) {
+template <hal::JointBus Bus, firmware::Transport Link, typename Begin, typename Advance>
+int run_device(Bus& bus, Begin begin, Advance advance, Link& link, int link_fd, const DeviceParts& parts) {
   using App = firmware::Application<Bus, Link, hal::sil::FileFlash, hal::sil::HostClock>;
   auto controller = std::make_unique<control::BilateralController>();
   if (controller->configure(parts.config)) throw std::runtime_error("the SIL controller configuration was refused");
@@ -34,7 +35,8 @@ int run_device(Bus& bus, Advance advance, Link& link, int link_fd, const DeviceP
   auto store = std::make_unique<typename App::Store>(parts.flash, kSlotBytes, *engine, firmware::kEngineCapacity);
   const hal::sil::HostClock clock;
   auto app = std::make_unique<App>(bus, link, *store, *engine, clock, *controller, wire::DeviceKind::sil);
-  if (!app->start()) throw std::runtime_error("the SIL arms did not report their angles");
+  begin(clock);
+  if (!app->start()) throw std::runtime_error("the arms did not report their angles");
 
   std::uint32_t next = clock.periods() + 1;
   const std::uint32_t last = parts.seconds > 0 ? next + static_cast<std::uint32_t>(parts.seconds / 0.002) : 0;
@@ -48,6 +50,7 @@ int run_device(Bus& bus, Advance advance, Link& link, int link_fd, const DeviceP
       pollfd p{link_fd, POLLIN, 0};
       ppoll(&p, 1, &timeout, nullptr);
     }
+    begin(clock);
     app->tick();
     advance();
     // Fallen behind by more than a few periods (a stalled host): skip ahead rather than

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <array>
 #include <memory>
 
 #include "device_session.hpp"
@@ -28,6 +29,15 @@ void show(const link::LinkOptions& options) {
              st.decimation == 0 ? std::string("off") : fmt::format("every {} tick(s), {} Hz", st.decimation, 500.0 / st.decimation),
              st.telemetry_sent, st.telemetry_dropped);
   fmt::print("link       {} damaged or malformed frames received by the device\n", st.link_errors);
+  if (st.bus_cycle_us > 0) {
+    fmt::print("joint bus  cycle mean {} us, worst {} us (Sync Read out to the last status in) of the 2000 us period\n",
+               st.bus_cycle_mean_us, st.bus_cycle_us);
+  }
+  if (st.joint_fault.kind != wire::JointFaultKind::none) {
+    std::array<char, 256> text{};
+    wire::describe(st.joint_fault, text);
+    fmt::print("servo      {}\n", text.data());
+  }
 }
 
 }  // namespace

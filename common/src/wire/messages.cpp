@@ -73,7 +73,7 @@ std::size_t encode(const Status& m, std::span<std::uint8_t> out) {
   w.u32(m.ticks).u32(m.overruns).u32(m.worst_tick_us).u16(m.decimation);
   w.u32(m.telemetry_sent).u32(m.telemetry_dropped).u32(m.link_errors).u32(m.upload_received).u32(m.rollbacks);
   const JointFault& f = m.joint_fault;
-  w.u8(static_cast<std::uint8_t>(f.kind)).u8(f.arm).u8(f.joint).u8(f.servo_id).u8(f.code).u32(m.bus_cycle_us);
+  w.u8(static_cast<std::uint8_t>(f.kind)).u8(f.arm).u8(f.joint).u8(f.servo_id).u8(f.code).u32(m.bus_cycle_us).u32(m.bus_cycle_mean_us);
   return finish(w);
 }
 
@@ -187,6 +187,7 @@ std::optional<Status> decode_status(std::span<const std::uint8_t> message) {
   m.joint_fault.servo_id = r->u8();
   m.joint_fault.code = r->u8();
   m.bus_cycle_us = r->u32();
+  m.bus_cycle_mean_us = r->u32();
   if (!r->exhausted() || !valid_mode(mode) || fault_kind > static_cast<std::uint8_t>(JointFaultKind::setup_refused)) {
     return std::nullopt;
   }

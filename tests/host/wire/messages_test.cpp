@@ -23,6 +23,9 @@ TEST(Messages, StatusRoundTrips) {
   s.decimation = 1;
   s.telemetry_sent = 99;
   s.link_errors = 3;
+  s.joint_fault = {JointFaultKind::hardware_error, 1, 2, 3, 0x20};
+  s.bus_cycle_us = 812;
+  s.bus_cycle_mean_us = 640;
   std::array<std::uint8_t, 128> buf{};
   const std::size_t n = encode(s, buf);
   ASSERT_GT(n, 0u);
@@ -33,6 +36,14 @@ TEST(Messages, StatusRoundTrips) {
   EXPECT_EQ(d->model.units, 128);
   EXPECT_EQ(d->task.completion_time_s, 8.0f);
   EXPECT_EQ(d->worst_tick_us, 310u);
+  EXPECT_EQ(d->joint_fault.kind, JointFaultKind::hardware_error);
+  EXPECT_EQ(d->joint_fault.servo_id, 3);
+  EXPECT_EQ(d->joint_fault.code, 0x20);
+  EXPECT_EQ(d->bus_cycle_us, 812u);
+  EXPECT_EQ(d->bus_cycle_mean_us, 640u);
+  buf[n - 13] = 200;  // a fault kind no version knows
+  EXPECT_FALSE(decode_status(std::span<const std::uint8_t>(buf.data(), n))) << "an unknown fault kind is refused";
+  buf[n - 13] = static_cast<std::uint8_t>(JointFaultKind::hardware_error);
   EXPECT_FALSE(decode_status(std::span<const std::uint8_t>(buf.data(), n - 1))) << "a short message is refused";
 }
 

@@ -100,6 +100,7 @@ struct Status {
   std::uint32_t rollbacks = 0;          // models that failed probation and were replaced
   JointFault joint_fault;               // the servo fault behind SAFE, or the current one
   std::uint32_t bus_cycle_us = 0;       // the joint bus's worst cycle; 0 for buses without one
+  std::uint32_t bus_cycle_mean_us = 0;  // and its mean
 };
 
 struct UploadBegin {

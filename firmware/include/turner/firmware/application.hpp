@@ -117,7 +117,10 @@ class Application {
     s.upload_received = store_.received();
     s.rollbacks = store_.rollbacks();
     s.joint_fault = joint_fault();
-    if constexpr (hal::MeasuresBusCycle<Bus>) s.bus_cycle_us = bus_.worst_cycle_us();
+    if constexpr (hal::MeasuresBusCycle<Bus>) {
+      s.bus_cycle_us = bus_.worst_cycle_us();
+      s.bus_cycle_mean_us = bus_.mean_cycle_us();
+    }
     return s;
   }
 

@@ -30,10 +30,11 @@ concept ReportsJointFaults = requires(T bus, const T cbus) {
   bus.clear_fault();
 };
 
-// A bus whose cycle takes time that has to fit the period: its worst cycle so far [µs].
+// A bus whose cycle takes time that has to fit the period: its worst and mean cycle so far [µs].
 template <typename T>
 concept MeasuresBusCycle = requires(const T bus) {
   { bus.worst_cycle_us() } -> std::same_as<std::uint32_t>;
+  { bus.mean_cycle_us() } -> std::same_as<std::uint32_t>;
 };
 
 }  // namespace turner::hal

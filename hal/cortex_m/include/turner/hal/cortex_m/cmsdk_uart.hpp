@@ -10,6 +10,9 @@
 namespace turner::hal::cortex_m {
 
 inline constexpr std::uintptr_t kMps2Uart0 = 0x40004000u;
+// UART1 and UART2: the Dynamixel buses of the device image (QEMU's second and third -serial).
+inline constexpr std::uintptr_t kMps2Uart1 = 0x40005000u;
+inline constexpr std::uintptr_t kMps2Uart2 = 0x40006000u;
 
 class CmsdkUart {
  public:

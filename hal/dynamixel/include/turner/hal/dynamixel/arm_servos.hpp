@@ -38,6 +38,7 @@ struct BusTiming {
   std::uint32_t last_cycle_us = 0;   // Sync Read sent → last status in, the latest whole period
   std::uint32_t worst_cycle_us = 0;
   std::uint32_t cycles = 0;          // whole periods
+  std::uint64_t total_cycle_us = 0;  // over the whole periods, for the mean
   std::uint32_t bad_packets = 0;     // CRC, length or stuffing errors since start
   std::uint32_t bytes_out = 0;       // per period: Sync Read + Sync Write
   std::uint32_t bytes_in = 0;        // per period: the status packets
@@ -269,6 +270,7 @@ class ArmServos {
       timing_.last_cycle_us = now_us - requested_us_;
       if (timing_.last_cycle_us > timing_.worst_cycle_us) timing_.worst_cycle_us = timing_.last_cycle_us;
       ++timing_.cycles;
+      timing_.total_cycle_us += timing_.last_cycle_us;
       timing_.bytes_in = period_bytes_in_;
     }
   }

@@ -53,6 +53,14 @@ class DynamixelJointBus {
     return l > f ? l : f;
   }
 
+  // The mean cycle over both buses' whole periods.
+  [[nodiscard]] std::uint32_t mean_cycle_us() const {
+    const BusTiming& l = leader_.timing();
+    const BusTiming& f = follower_.timing();
+    const std::uint64_t n = l.cycles + f.cycles;
+    return n == 0 ? 0 : static_cast<std::uint32_t>((l.total_cycle_us + f.total_cycle_us) / n);
+  }
+
   [[nodiscard]] ArmServos<Port>& servos(Arm arm) { return arm == Arm::leader ? leader_ : follower_; }
   [[nodiscard]] const ArmServos<Port>& servos(Arm arm) const { return arm == Arm::leader ? leader_ : follower_; }
 
