@@ -22,6 +22,7 @@ add_subdirectory(link)
 add_executable(turner
   turner/demonstration_source.cpp
   turner/device_session.cpp
+  turner/dynamixel_check_command.cpp
   turner/episode_plots.cpp
   turner/flash_command.cpp
   turner/logs_command.cpp

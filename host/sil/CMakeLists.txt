@@ -10,7 +10,6 @@ add_library(turner_sil STATIC
   src/operator.cpp
   src/scene.cpp
   src/servo.cpp
-  src/servo_emulator.cpp
   src/sil_config.cpp
   src/survey.cpp
   src/task_plan.cpp

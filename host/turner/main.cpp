@@ -13,6 +13,7 @@
 #include "trial_command.hpp"
 #include "selfsup_command.hpp"
 #include "sil_commands.hpp"
+#include "dynamixel_check_command.hpp"
 #include "servo_emulator_command.hpp"
 #include "status_command.hpp"
 #include "teleop_rig_command.hpp"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   turner::cli::add_logs_command(app);
   turner::cli::add_status_command(app);
   turner::cli::add_servo_emulator_command(app);
+  turner::cli::add_dynamixel_check_command(app);
   turner::cli::add_mode_command(app);
   try {
     app.parse(argc, argv);

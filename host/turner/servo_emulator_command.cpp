@@ -14,7 +14,8 @@
 
 #include "turner/hal/sil/pty_link.hpp"
 #include "turner/sil/scene.hpp"
-#include "turner/sil/servo_emulator.hpp"
+#include "turner/hal/dynamixel/emulated_servos.hpp"
+#include "turner/sil/dynamixel_rig.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 
 namespace turner::cli {
@@ -68,7 +69,7 @@ struct Options {
 
 struct Bus {
   hal::sil::PtyLink pty;
-  sil::ServoEmulator servos{hal::dynamixel::crane_x7_servos()};
+  hal::dynamixel::EmulatedServos servos{hal::dynamixel::crane_x7_servos()};
   std::uint32_t writes_seen = 0;
 
   void serve() {
@@ -77,11 +78,11 @@ struct Bus {
     send();
   }
   void send() {
-    std::vector<std::uint8_t>& out = servos.outbox();
+    const std::span<const std::uint8_t> out = servos.outbox();
     std::size_t at = 0;
     // A firmware that stopped reading fills the pty: what does not fit is lost, as on a bus.
-    for (int tries = 0; at < out.size() && tries < 100; ++tries) at += pty.write(std::span<const std::uint8_t>(out).subspan(at));
-    out.clear();
+    for (int tries = 0; at < out.size() && tries < 100; ++tries) at += pty.write(out.subspan(at));
+    servos.clear_outbox();
   }
 };
 
@@ -114,14 +115,16 @@ int run(const Options& o) {
   const auto started = Clock::now();
   auto last_step = started;
   const auto present = [&] {
-    leader->servos.set_present(world.angles(sil::ArmSide::leader), world.velocities(sil::ArmSide::leader),
-                               plant.bank(hal::Arm::leader).applied());
-    follower->servos.set_present(world.angles(sil::ArmSide::follower), world.velocities(sil::ArmSide::follower),
-                                 plant.bank(hal::Arm::follower).applied());
+    leader->servos.set_present(sil::as_float(world.angles(sil::ArmSide::leader)),
+                               sil::as_float(world.velocities(sil::ArmSide::leader)),
+                               sil::as_float(plant.bank(hal::Arm::leader).applied()));
+    follower->servos.set_present(sil::as_float(world.angles(sil::ArmSide::follower)),
+                                 sil::as_float(world.velocities(sil::ArmSide::follower)),
+                                 sil::as_float(plant.bank(hal::Arm::follower).applied()));
   };
   present();
   bool reported_setup = false;
-  const auto set_up = [](const sil::ServoEmulator& e) {
+  const auto set_up = [](const hal::dynamixel::EmulatedServos& e) {
     for (std::size_t i = 0; i < kJointCount; ++i) {
       if (!e.torque_enabled(i) || e.operating_mode(i) != hal::dynamixel::kCurrentControlMode) return false;
     }
@@ -147,7 +150,7 @@ int run(const Options& o) {
     for (Fault& f : faults) {
       if (f.done || world.time() < f.at_s) continue;
       f.done = true;
-      sil::ServoEmulator& s = (f.arm == hal::Arm::leader ? leader : follower)->servos;
+      hal::dynamixel::EmulatedServos& s = (f.arm == hal::Arm::leader ? leader : follower)->servos;
       if (f.kind == "silent") s.set_silent(f.joint_index, true);
       else if (f.kind == "late") s.set_late(f.joint_index, true);
       else s.raise_hardware_error(f.joint_index, hardware_bits(f.kind));

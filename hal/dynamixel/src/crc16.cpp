@@ -5,8 +5,6 @@
 namespace turner::hal::dynamixel {
 namespace {
 
-// One table entry per leading byte: 512 bytes of flash for an eighth of the bitwise work,
-// which matters at 3 Mbit/s (two buses, ~460 bytes a period).
 constexpr std::array<std::uint16_t, 256> make_table() {
   std::array<std::uint16_t, 256> t{};
   for (std::uint32_t b = 0; b < 256; ++b) {
@@ -17,15 +15,12 @@ constexpr std::array<std::uint16_t, 256> make_table() {
   return t;
 }
 
-constexpr std::array<std::uint16_t, 256> kTable = make_table();
-
 }  // namespace
 
+const std::array<std::uint16_t, 256> kCrc16Table = make_table();
+
 std::uint16_t crc16(std::span<const std::uint8_t> bytes, std::uint16_t crc) {
-  for (const std::uint8_t b : bytes) {
-    const auto index = static_cast<std::uint8_t>((crc >> 8) ^ b);
-    crc = static_cast<std::uint16_t>((crc << 8) ^ kTable[index]);
-  }
+  for (const std::uint8_t b : bytes) crc = crc16_byte(crc, b);
   return crc;
 }
 

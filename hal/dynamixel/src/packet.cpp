@@ -119,12 +119,38 @@ PacketDecoder::Result PacketDecoder::push(std::uint8_t byte) {
       break;
     case State::body:
       buffer_[size_++] = byte;
-      if (size_ <= static_cast<std::size_t>(length_) - 2) crc_ = crc16({&byte, 1}, crc_);
+      if (size_ <= static_cast<std::size_t>(length_) - 2) crc_ = crc16_byte(crc_, byte);
       if (size_ == length_) return finish();
       return {};
   }
-  crc_ = crc16({&byte, 1}, crc_);
+  crc_ = crc16_byte(crc_, byte);
   return {};
+}
+
+std::size_t PacketDecoder::push(std::span<const std::uint8_t> bytes, Result& result) {
+  result = Result{};
+  std::size_t i = 0;
+  while (i < bytes.size()) {
+    if (state_ != State::body) {
+      result = push(bytes[i++]);
+      if (result.complete || result.error != DecodeError::none) return i;
+      continue;
+    }
+    const std::size_t crc_end = static_cast<std::size_t>(length_) - 2;
+    const std::size_t wanted = static_cast<std::size_t>(length_) - size_;
+    const std::size_t n = wanted < bytes.size() - i ? wanted : bytes.size() - i;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint8_t b = bytes[i + k];
+      if (size_ < crc_end) crc_ = crc16_byte(crc_, b);
+      buffer_[size_++] = b;
+    }
+    i += n;
+    if (size_ == length_) {
+      result = finish();
+      return i;
+    }
+  }
+  return i;
 }
 
 PacketDecoder::Result PacketDecoder::finish() {

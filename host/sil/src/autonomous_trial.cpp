@@ -69,12 +69,12 @@ class Device final : public AutonomousDevice::Parts {
   using Store = typename App::Store;
 
  public:
-  Device(SilSession& session, const nn::ModelDims& capacity, std::size_t slot_bytes)
+  Device(SilSession& session, const nn::ModelDims& capacity, std::size_t slot_bytes, const ServoParameters& servos)
       : capacity_(capacity),
         slot_bytes_(slot_bytes),
         memory_(firmware::kSlotCount * slot_bytes, 0xFF),
         flash_(memory_, kSectorBytes),
-        rig_(session.world(), crane_x7_servos()),
+        rig_(session.world(), servos),
         engine_(std::make_unique<Engine>()),
         home_(home_posture(session.kinematics())) {
     if (const auto error = controller_.configure(session.controller_config())) {
@@ -253,25 +253,28 @@ class Device final : public AutonomousDevice::Parts {
 
 template <typename Engine>
 std::unique_ptr<AutonomousDevice::Parts> make_device(SilSession& session, JointPath joints, const nn::ModelDims& capacity,
-                                                     std::size_t slot_bytes) {
-  if (joints == JointPath::dynamixel) return std::make_unique<Device<Engine, DynamixelRig>>(session, capacity, slot_bytes);
-  return std::make_unique<Device<Engine, SilRig>>(session, capacity, slot_bytes);
+                                                     std::size_t slot_bytes, const ServoParameters& servos) {
+  if (joints == JointPath::dynamixel) {
+    return std::make_unique<Device<Engine, DynamixelRig>>(session, capacity, slot_bytes, servos);
+  }
+  return std::make_unique<Device<Engine, SilRig>>(session, capacity, slot_bytes, servos);
 }
 
 }  // namespace
 
-AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model, JointPath joints)
+AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model, JointPath joints,
+                                   const ServoParameters& servos)
     : session_(session) {
   const bool embedded = model.layers <= firmware::kEngineCapacity.layers && model.units <= firmware::kEngineCapacity.units;
   const bool fixed = path == InferencePath::fixed_point;
   // The paper's 8 × 200 model: about 1.3 MB in int8, 5 MB in float.
   constexpr std::size_t kLargeSlotBytes = 32 * kSlotBytes;
   if (embedded) {
-    if (fixed) parts_ = make_device<firmware::DeviceEngine>(session, joints, firmware::kEngineCapacity, kSlotBytes);
-    else parts_ = make_device<FloatEngine>(session, joints, firmware::kEngineCapacity, kFloatSlotBytes);
+    if (fixed) parts_ = make_device<firmware::DeviceEngine>(session, joints, firmware::kEngineCapacity, kSlotBytes, servos);
+    else parts_ = make_device<FloatEngine>(session, joints, firmware::kEngineCapacity, kFloatSlotBytes, servos);
   } else {
-    if (fixed) parts_ = make_device<LargeFixedEngine>(session, joints, kLargest, kLargeSlotBytes);
-    else parts_ = make_device<LargeFloatEngine>(session, joints, kLargest, kLargeSlotBytes);
+    if (fixed) parts_ = make_device<LargeFixedEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
+    else parts_ = make_device<LargeFloatEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
   }
 }
 

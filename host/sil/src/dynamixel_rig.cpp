@@ -19,6 +19,16 @@ void wait_readable(int fd, const char* what) {
   if (ready <= 0) throw std::runtime_error(std::string("Dynamixel emulation: the ") + what + " stalled");
 }
 
+}  // namespace
+
+PerJoint<float> as_float(const PerJoint<double>& v) {
+  PerJoint<float> out{};
+  for (std::size_t i = 0; i < kJointCount; ++i) out[i] = static_cast<float>(v[i]);
+  return out;
+}
+
+namespace {
+
 std::string describe(const wire::JointFault& f) {
   char text[200];
   wire::describe(f, text);
@@ -45,7 +55,7 @@ std::uint32_t DynamixelRig::now_us() const {
 }
 
 // Whatever the firmware wrote reaches the servos, and their replies go back into the pty.
-void DynamixelRig::exchange(End& end, ServoEmulator& servos) {
+void DynamixelRig::exchange(End& end, hal::dynamixel::EmulatedServos& servos) {
   std::uint8_t chunk[512];
   while (end.servo_read < end.port.bytes_written()) {
     wait_readable(end.pty.fd(), "firmware-to-servo direction");
@@ -53,16 +63,16 @@ void DynamixelRig::exchange(End& end, ServoEmulator& servos) {
     servos.receive(std::span<const std::uint8_t>(chunk, n));
     end.servo_read += n;
   }
-  std::vector<std::uint8_t>& out = servos.outbox();
+  const std::span<const std::uint8_t> out = servos.outbox();
   std::size_t at = 0;
   while (at < out.size()) {
-    const std::size_t n = end.pty.write(std::span<const std::uint8_t>(out).subspan(at));
+    const std::size_t n = end.pty.write(out.subspan(at));
     if (n == 0) wait_readable(end.port.fd(), "servo-to-firmware direction");
     at += n;
     end.servo_written += n;
     bus_.poll(now_us());
   }
-  out.clear();
+  servos.clear_outbox();
 }
 
 // The driver takes in every reply the servos sent.
@@ -93,10 +103,11 @@ void DynamixelRig::connect() {
 }
 
 void DynamixelRig::begin_period() {
-  leader_servos_.set_present(world_.angles(ArmSide::leader), world_.velocities(ArmSide::leader),
-                             plant_.bank(hal::Arm::leader).applied());
-  follower_servos_.set_present(world_.angles(ArmSide::follower), world_.velocities(ArmSide::follower),
-                               plant_.bank(hal::Arm::follower).applied());
+  leader_servos_.set_present(as_float(world_.angles(ArmSide::leader)), as_float(world_.velocities(ArmSide::leader)),
+                             as_float(plant_.bank(hal::Arm::leader).applied()));
+  follower_servos_.set_present(as_float(world_.angles(ArmSide::follower)),
+                               as_float(world_.velocities(ArmSide::follower)),
+                               as_float(plant_.bank(hal::Arm::follower).applied()));
   bus_.request(now_us());
   exchange(leader_end_, leader_servos_);
   exchange(follower_end_, follower_servos_);

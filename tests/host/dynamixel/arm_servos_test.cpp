@@ -11,7 +11,7 @@
 
 #include "turner/hal/dynamixel/arm_servos.hpp"
 #include "turner/hal/dynamixel/bus_budget.hpp"
-#include "turner/sil/servo_emulator.hpp"
+#include "turner/hal/dynamixel/emulated_servos.hpp"
 
 namespace turner::hal::dynamixel {
 namespace {
@@ -40,7 +40,7 @@ static_assert(ByteLink<MemoryPort>);
 struct Bench {
   ArmServoConfig config = crane_x7_servos();
   MemoryPort port;
-  sil::ServoEmulator servos{config};
+  hal::dynamixel::EmulatedServos servos{config};
   ArmServos<MemoryPort> arm{port, config, 1};
   std::uint32_t now_us = 0;
 
@@ -49,7 +49,7 @@ struct Bench {
     servos.receive(port.out);
     port.out.clear();
     port.in.insert(port.in.end(), servos.outbox().begin(), servos.outbox().end());
-    servos.outbox().clear();
+    servos.clear_outbox();
   }
   SetupState run_setup() {
     for (int k = 0; k < 2000; ++k) {
@@ -61,8 +61,8 @@ struct Bench {
     return SetupState::in_progress;
   }
   // One period: state in, Sync Read, replies, angles out, torques in.
-  bool period(PerJoint<float>& angles, const PerJoint<float>& torque, const PerJoint<double>& theta) {
-    servos.set_present(theta, PerJoint<double>{}, PerJoint<double>{});
+  bool period(PerJoint<float>& angles, const PerJoint<float>& torque, const PerJoint<float>& theta) {
+    servos.set_present(theta, PerJoint<float>{}, PerJoint<float>{});
     arm.request(now_us);
     exchange();
     now_us += 300;
@@ -119,7 +119,7 @@ TEST(DynamixelArm, SetupSurvivesAPortThatTakesOneByteAtATime) {
 TEST(DynamixelArm, APeriodConvertsUnitsBothWays) {
   Bench b;
   ASSERT_EQ(b.run_setup(), SetupState::done);
-  const PerJoint<double> theta = {0.5, -0.25, 1.0, -2.0, 0.0, 0.7, -1.5, 0.3};
+  const PerJoint<float> theta = {0.5f, -0.25f, 1.0f, -2.0f, 0.0f, 0.7f, -1.5f, 0.3f};
   PerJoint<float> tau{};
   tau[joint(2)] = 3.0f;   // XM540: 3 / 2.409 / 0.00269 = 463 units
   tau[joint(1)] = -1.0f;  // XM430: −1 / 1.783 / 0.00269 = −209 units
@@ -169,14 +169,14 @@ TEST(DynamixelArm, AReplyAfterItsPeriodIsLate) {
 TEST(DynamixelArm, AGarbledReplyIsABadReply) {
   Bench b;
   ASSERT_EQ(b.run_setup(), SetupState::done);
-  b.servos.set_present({}, {}, {});
+  b.servos.set_present(PerJoint<float>{}, PerJoint<float>{}, PerJoint<float>{});
   b.arm.request(b.now_us);
   b.servos.receive(b.port.out);
   b.port.out.clear();
-  std::vector<std::uint8_t>& replies = b.servos.outbox();
+  std::vector<std::uint8_t> replies(b.servos.outbox().begin(), b.servos.outbox().end());
   replies[10] ^= 0x40;  // inside the first status packet
   b.port.in.insert(b.port.in.end(), replies.begin(), replies.end());
-  replies.clear();
+  b.servos.clear_outbox();
   b.arm.poll(b.now_us);
   PerJoint<float> angles{};
   EXPECT_FALSE(b.arm.read_angles(angles));
@@ -210,7 +210,7 @@ TEST(DynamixelArm, AHardwareErrorIsReadBackAndStaysUntilCleared) {
 TEST(DynamixelArm, RepliesFromOtherIdsAreIgnored) {
   Bench b;
   ASSERT_EQ(b.run_setup(), SetupState::done);
-  b.servos.set_present({}, {}, {});
+  b.servos.set_present(PerJoint<float>{}, PerJoint<float>{}, PerJoint<float>{});
   b.arm.request(b.now_us);
   b.servos.receive(b.port.out);
   b.port.out.clear();
@@ -220,7 +220,7 @@ TEST(DynamixelArm, RepliesFromOtherIdsAreIgnored) {
   stranger.resize(encode(42, Instruction::status, params, stranger));
   b.port.in.insert(b.port.in.end(), stranger.begin(), stranger.end());
   b.port.in.insert(b.port.in.end(), b.servos.outbox().begin(), b.servos.outbox().end());
-  b.servos.outbox().clear();
+  b.servos.clear_outbox();
   b.arm.poll(b.now_us);
   PerJoint<float> angles{};
   EXPECT_TRUE(b.arm.read_angles(angles));
@@ -236,7 +236,7 @@ TEST(DynamixelArm, AnInstructionErrorIsNamed) {
   bad.resize(encode(kBroadcastId, Instruction::sync_read, p, bad));
   b.servos.receive(bad);
   b.port.in.insert(b.port.in.end(), b.servos.outbox().begin(), b.servos.outbox().end());
-  b.servos.outbox().clear();
+  b.servos.clear_outbox();
   b.arm.poll(b.now_us);
   EXPECT_EQ(b.arm.fault().kind, wire::JointFaultKind::instruction_error);
   EXPECT_EQ(b.arm.fault().code, 7);

@@ -19,6 +19,7 @@
 #include "turner/dataset/episode.hpp"
 #include "turner/firmware/device_engine.hpp"
 #include "turner/sil/demonstration.hpp"
+#include "turner/sil/servo.hpp"
 #include "turner/wire/messages.hpp"
 
 namespace turner::sil {
@@ -60,8 +61,10 @@ class AutonomousDevice {
   // The device on the session's arms; it outlives its trials, its flash with it. Models up
   // to the embedded capacity run on the device's own engine; larger ones (the paper's
   // 8 × 200) on the same code at the blob format's full capacity, as a larger board would.
+  // servos: the servo model between firmware and plant (e.g. a torque constant off by a
+  // factor, to see how sensitive a model is to it).
   AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model = firmware::kEngineCapacity,
-                   JointPath joints = JointPath::sil);
+                   JointPath joints = JointPath::sil, const ServoParameters& servos = crane_x7_servos());
   ~AutonomousDevice();
   AutonomousDevice(const AutonomousDevice&) = delete;
   AutonomousDevice& operator=(const AutonomousDevice&) = delete;

@@ -1,4 +1,4 @@
-// The SIL arms behind real Dynamixel buses: each arm's servos are emulated (ServoEmulator)
+// The SIL arms behind real Dynamixel buses: each arm's servos are emulated (hal::dynamixel::EmulatedServos)
 // on the master end of a pseudo-terminal, and the firmware's Dynamixel driver talks to the
 // slave end through a serial port, as it would to a U2D2. Every angle the firmware reads
 // and every torque it sends crosses the pty as Protocol 2.0 packets.
@@ -16,10 +16,13 @@
 #include "turner/hal/dynamixel/dynamixel_joint_bus.hpp"
 #include "turner/hal/sil/pty_link.hpp"
 #include "turner/hal/sil/serial_port_link.hpp"
-#include "turner/sil/servo_emulator.hpp"
+#include "turner/hal/dynamixel/emulated_servos.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 
 namespace turner::sil {
+
+// The plant's state as the servos measure it.
+PerJoint<float> as_float(const PerJoint<double>& v);
 
 class DynamixelRig {
  public:
@@ -35,7 +38,7 @@ class DynamixelRig {
   void connect();
 
   [[nodiscard]] Bus& bus() { return bus_; }
-  [[nodiscard]] ServoEmulator& servos(hal::Arm arm) { return arm == hal::Arm::leader ? leader_servos_ : follower_servos_; }
+  [[nodiscard]] hal::dynamixel::EmulatedServos& servos(hal::Arm arm) { return arm == hal::Arm::leader ? leader_servos_ : follower_servos_; }
 
   void begin_period();
   template <typename Hand>
@@ -58,7 +61,7 @@ class DynamixelRig {
     explicit End(std::uint32_t baud);
   };
 
-  void exchange(End& end, ServoEmulator& servos);
+  void exchange(End& end, hal::dynamixel::EmulatedServos& servos);
   void settle_driver();
   void deliver_commands();
   void release_late();
@@ -67,8 +70,8 @@ class DynamixelRig {
   SilJointBus plant_;
   End leader_end_;
   End follower_end_;
-  ServoEmulator leader_servos_;
-  ServoEmulator follower_servos_;
+  hal::dynamixel::EmulatedServos leader_servos_;
+  hal::dynamixel::EmulatedServos follower_servos_;
   Bus bus_;
 };
 

@@ -101,8 +101,10 @@ class ArmServos {
       const std::size_t n = port_.read(chunk);
       if (n == 0) break;
       period_bytes_in_ += static_cast<std::uint32_t>(n);
-      for (std::size_t k = 0; k < n; ++k) {
-        const PacketDecoder::Result r = decoder_.push(chunk[k]);
+      std::span<const std::uint8_t> rest(chunk, n);
+      while (!rest.empty()) {
+        PacketDecoder::Result r;
+        rest = rest.subspan(decoder_.push(rest, r));
         if (r.error != DecodeError::none) {
           ++timing_.bad_packets;
           ++bad_this_period_;

@@ -88,6 +88,9 @@ class PacketDecoder {
   explicit PacketDecoder(std::span<std::uint8_t> buffer) : buffer_(buffer) {}
 
   Result push(std::uint8_t byte);
+  // Takes bytes until a packet is complete, an error is found or they run out; how many it
+  // took. The body of a packet is copied in one go, which is most of a status reply.
+  std::size_t push(std::span<const std::uint8_t> bytes, Result& result);
   void reset();
 
  private:

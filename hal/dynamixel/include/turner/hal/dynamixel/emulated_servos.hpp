@@ -12,27 +12,32 @@
 //
 // The bus watchdog item is kept but not timed: the emulation runs in lock-step with the
 // firmware, so there is no wall-clock gap for it to watch.
+//
+// Common-grade like the driver (no heap, fixed buffers: about 2.5 KB), so that the same
+// servos answer the driver in the SIL rig, in the host tool's emulator process and in the
+// on-target checks under QEMU.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "turner/hal/dynamixel/packet.hpp"
 #include "turner/hal/dynamixel/servo_config.hpp"
 
-namespace turner::sil {
+namespace turner::hal::dynamixel {
 
-class ServoEmulator {
+class EmulatedServos {
  public:
-  explicit ServoEmulator(const hal::dynamixel::ArmServoConfig& arm);
+  explicit EmulatedServos(const ArmServoConfig& arm);
 
   // The plant's state, written into each servo's present items before it answers.
-  void set_present(const PerJoint<double>& theta, const PerJoint<double>& omega, const PerJoint<double>& torque);
-  // Instruction bytes in; the replies they call for are appended to the outbox.
+  void set_present(const PerJoint<float>& theta, const PerJoint<float>& omega, const PerJoint<float>& torque);
+  // Instruction bytes in; the replies they call for are appended to the outbox (what does
+  // not fit is dropped and counted, as a bus would lose it).
   void receive(std::span<const std::uint8_t> bytes);
-  [[nodiscard]] std::vector<std::uint8_t>& outbox() { return outbox_; }
+  [[nodiscard]] std::span<const std::uint8_t> outbox() const { return {outbox_.data(), outbox_size_}; }
+  void clear_outbox() { outbox_size_ = 0; }
   // Held replies of late servos go to the outbox now.
   void release_late();
 
@@ -53,30 +58,35 @@ class ServoEmulator {
   [[nodiscard]] std::uint32_t sync_reads() const { return sync_reads_; }
   [[nodiscard]] std::uint32_t sync_writes() const { return sync_writes_; }
   [[nodiscard]] std::uint32_t bad_packets() const { return bad_packets_; }
+  [[nodiscard]] std::uint32_t dropped_bytes() const { return dropped_bytes_; }
 
  private:
   static constexpr std::size_t kTableBytes = 147;
+  static constexpr std::size_t kBoxBytes = 512;
   struct Servo {
-    hal::dynamixel::JointServo spec;
+    JointServo spec;
     std::array<std::uint8_t, kTableBytes> table{};
     bool silent = false;
     bool late = false;
   };
 
-  void handle(const hal::dynamixel::Packet& p);
+  void handle(const Packet& p);
   void reply(Servo& s, std::uint8_t error, std::span<const std::uint8_t> data);
   // Writes data at address; the status error byte (0 when taken).
   std::uint8_t write_table(Servo& s, std::uint16_t address, std::span<const std::uint8_t> data);
   Servo* find(std::uint8_t id);
 
   std::array<Servo, kJointCount> servos_{};
-  std::vector<std::uint8_t> rx_buffer_;
-  hal::dynamixel::PacketDecoder decoder_;
-  std::vector<std::uint8_t> outbox_;
-  std::vector<std::uint8_t> held_;
+  std::array<std::uint8_t, 256> rx_buffer_{};
+  PacketDecoder decoder_;
+  std::array<std::uint8_t, kBoxBytes> outbox_{};
+  std::size_t outbox_size_ = 0;
+  std::array<std::uint8_t, kBoxBytes> held_{};
+  std::size_t held_size_ = 0;
   std::uint32_t sync_reads_ = 0;
   std::uint32_t sync_writes_ = 0;
   std::uint32_t bad_packets_ = 0;
+  std::uint32_t dropped_bytes_ = 0;
 };
 
-}  // namespace turner::sil
+}  // namespace turner::hal::dynamixel

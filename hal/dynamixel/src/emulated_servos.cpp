@@ -1,10 +1,8 @@
-#include "turner/sil/servo_emulator.hpp"
-
-#include <cmath>
+#include "turner/hal/dynamixel/emulated_servos.hpp"
 
 #include "turner/hal/dynamixel/control_table.hpp"
 
-namespace turner::sil {
+namespace turner::hal::dynamixel {
 namespace dx = hal::dynamixel;
 namespace {
 
@@ -23,9 +21,19 @@ void put32(std::uint8_t* at, std::uint32_t v) {
 }
 std::uint16_t get16(const std::uint8_t* at) { return static_cast<std::uint16_t>(at[0] | (at[1] << 8)); }
 
+std::int32_t round_to_int(float v) { return static_cast<std::int32_t>(v >= 0.0f ? v + 0.5f : v - 0.5f); }
+
+// Appends bytes to a fixed box; false (nothing appended) when they do not fit.
+template <std::size_t N>
+bool append(std::array<std::uint8_t, N>& box, std::size_t& size, std::span<const std::uint8_t> bytes) {
+  if (bytes.size() > N - size) return false;
+  for (const std::uint8_t b : bytes) box[size++] = b;
+  return true;
+}
+
 }  // namespace
 
-ServoEmulator::ServoEmulator(const dx::ArmServoConfig& arm) : rx_buffer_(256), decoder_(rx_buffer_) {
+EmulatedServos::EmulatedServos(const ArmServoConfig& arm) : decoder_(rx_buffer_) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     Servo& s = servos_[i];
     s.spec = arm.joints[i];
@@ -38,55 +46,59 @@ ServoEmulator::ServoEmulator(const dx::ArmServoConfig& arm) : rx_buffer_(256), d
   }
 }
 
-ServoEmulator::Servo* ServoEmulator::find(std::uint8_t id) {
+EmulatedServos::Servo* EmulatedServos::find(std::uint8_t id) {
   for (Servo& s : servos_) {
     if (s.spec.id == id) return &s;
   }
   return nullptr;
 }
 
-void ServoEmulator::set_present(const PerJoint<double>& theta, const PerJoint<double>& omega,
-                                const PerJoint<double>& torque) {
+void EmulatedServos::set_present(const PerJoint<float>& theta, const PerJoint<float>& omega,
+                                 const PerJoint<float>& torque) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     Servo& s = servos_[i];
-    const double direction = static_cast<double>(s.spec.direction);
-    const auto counts = static_cast<std::int32_t>(dx::kCenterCount + std::lround(direction * theta[i] / static_cast<double>(dx::kRadPerCount)));
-    const auto velocity = static_cast<std::int32_t>(std::lround(direction * omega[i] / static_cast<double>(dx::kVelocityUnit_rad_s)));
-    const double amps = direction * torque[i] / static_cast<double>(s.spec.torque_constant_Nm_per_A);
-    const auto current = static_cast<std::int16_t>(std::lround(amps / static_cast<double>(dx::kCurrentUnit_A)));
+    const std::int32_t counts = counts_from_angle(s.spec, theta[i]);
+    const std::int32_t velocity = round_to_int(s.spec.direction * omega[i] / dx::kVelocityUnit_rad_s);
+    const auto current = static_cast<std::int16_t>(
+        round_to_int(s.spec.direction * torque[i] / (s.spec.torque_constant_Nm_per_A * dx::kCurrentUnit_A)));
     put16(&s.table[dx::address::present_current], static_cast<std::uint16_t>(current));
     put32(&s.table[dx::address::present_velocity], static_cast<std::uint32_t>(velocity));
     put32(&s.table[dx::address::present_position], static_cast<std::uint32_t>(counts));
   }
 }
 
-void ServoEmulator::receive(std::span<const std::uint8_t> bytes) {
-  for (const std::uint8_t b : bytes) {
-    const dx::PacketDecoder::Result r = decoder_.push(b);
+void EmulatedServos::receive(std::span<const std::uint8_t> bytes) {
+  while (!bytes.empty()) {
+    dx::PacketDecoder::Result r;
+    bytes = bytes.subspan(decoder_.push(bytes, r));
     if (r.error != dx::DecodeError::none) ++bad_packets_;
     if (r.complete) handle(r.packet);
   }
 }
 
-void ServoEmulator::reply(Servo& s, std::uint8_t error, std::span<const std::uint8_t> data) {
+void EmulatedServos::reply(Servo& s, std::uint8_t error, std::span<const std::uint8_t> data) {
   if (s.silent) return;
   if (s.table[dx::address::hardware_error_status] != 0) error |= dx::kAlertBit;
-  std::vector<std::uint8_t> params;
-  params.push_back(error);
-  params.insert(params.end(), data.begin(), data.end());
-  std::vector<std::uint8_t> packet(dx::packet_capacity(params.size()));
-  packet.resize(dx::encode(s.spec.id, dx::Instruction::status, params, packet));
-  std::vector<std::uint8_t>& to = s.late ? held_ : outbox_;
-  to.insert(to.end(), packet.begin(), packet.end());
+  std::array<std::uint8_t, 1 + kTableBytes> params{};
+  params[0] = error;
+  const std::size_t n = data.size() < kTableBytes ? data.size() : kTableBytes;
+  for (std::size_t k = 0; k < n; ++k) params[1 + k] = data[k];
+  std::array<std::uint8_t, dx::packet_capacity(1 + kTableBytes)> packet{};
+  const std::size_t size = dx::encode(s.spec.id, dx::Instruction::status, std::span(params).first(1 + n), packet);
+  const std::span<const std::uint8_t> bytes(packet.data(), size);
+  const bool kept = s.late ? append(held_, held_size_, bytes) : append(outbox_, outbox_size_, bytes);
+  if (!kept) dropped_bytes_ += static_cast<std::uint32_t>(size);
 }
 
-void ServoEmulator::release_late() {
-  outbox_.insert(outbox_.end(), held_.begin(), held_.end());
-  held_.clear();
+void EmulatedServos::release_late() {
+  if (!append(outbox_, outbox_size_, std::span<const std::uint8_t>(held_.data(), held_size_))) {
+    dropped_bytes_ += static_cast<std::uint32_t>(held_size_);
+  }
+  held_size_ = 0;
 }
 
-std::uint8_t ServoEmulator::write_table(Servo& s, std::uint16_t address, std::span<const std::uint8_t> data) {
-  if (address + data.size() > kTableBytes || data.empty()) return kAccessError;
+std::uint8_t EmulatedServos::write_table(Servo& s, std::uint16_t address, std::span<const std::uint8_t> data) {
+  if (static_cast<std::size_t>(address) + data.size() > kTableBytes || data.empty()) return kAccessError;
   const bool eeprom = address < dx::address::torque_enable;
   if (eeprom && s.table[dx::address::torque_enable] != 0) return kAccessError;
   if (address == dx::address::goal_current && data.size() >= 2) {
@@ -102,7 +114,7 @@ std::uint8_t ServoEmulator::write_table(Servo& s, std::uint16_t address, std::sp
   return 0;
 }
 
-void ServoEmulator::handle(const dx::Packet& p) {
+void EmulatedServos::handle(const dx::Packet& p) {
   const std::span<const std::uint8_t> q = p.params;
   switch (p.instruction) {
     case dx::Instruction::ping: {
@@ -117,7 +129,7 @@ void ServoEmulator::handle(const dx::Packet& p) {
       if (s == nullptr) return;
       if (q.size() != 4) return reply(*s, kDataLengthError, {});
       const std::uint16_t address = get16(q.data()), length = get16(q.data() + 2);
-      if (address + length > kTableBytes) return reply(*s, kAccessError, {});
+      if (static_cast<std::size_t>(address) + length > kTableBytes) return reply(*s, kAccessError, {});
       reply(*s, 0, std::span<const std::uint8_t>(s->table.data() + address, length));
       return;
     }
@@ -135,7 +147,7 @@ void ServoEmulator::handle(const dx::Packet& p) {
       for (const std::uint8_t id : q.subspan(4)) {
         Servo* s = find(id);
         if (s == nullptr) continue;
-        if (address + length > kTableBytes) {
+        if (static_cast<std::size_t>(address) + length > kTableBytes) {
           reply(*s, kAccessError, {});
           continue;
         }
@@ -158,7 +170,7 @@ void ServoEmulator::handle(const dx::Packet& p) {
   }
 }
 
-PerJoint<float> ServoEmulator::goal_torque() const {
+PerJoint<float> EmulatedServos::goal_torque() const {
   PerJoint<float> tau{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const Servo& s = servos_[i];
@@ -171,19 +183,19 @@ PerJoint<float> ServoEmulator::goal_torque() const {
   return tau;
 }
 
-bool ServoEmulator::torque_enabled(std::size_t i) const { return servos_[i].table[dx::address::torque_enable] != 0; }
-std::uint8_t ServoEmulator::operating_mode(std::size_t i) const { return servos_[i].table[dx::address::operating_mode]; }
-std::uint16_t ServoEmulator::current_limit(std::size_t i) const { return get16(&servos_[i].table[dx::address::current_limit]); }
-std::uint8_t ServoEmulator::return_delay(std::size_t i) const { return servos_[i].table[dx::address::return_delay_time]; }
-std::uint8_t ServoEmulator::watchdog(std::size_t i) const { return servos_[i].table[dx::address::bus_watchdog]; }
+bool EmulatedServos::torque_enabled(std::size_t i) const { return servos_[i].table[dx::address::torque_enable] != 0; }
+std::uint8_t EmulatedServos::operating_mode(std::size_t i) const { return servos_[i].table[dx::address::operating_mode]; }
+std::uint16_t EmulatedServos::current_limit(std::size_t i) const { return get16(&servos_[i].table[dx::address::current_limit]); }
+std::uint8_t EmulatedServos::return_delay(std::size_t i) const { return servos_[i].table[dx::address::return_delay_time]; }
+std::uint8_t EmulatedServos::watchdog(std::size_t i) const { return servos_[i].table[dx::address::bus_watchdog]; }
 
-void ServoEmulator::set_silent(std::size_t i, bool silent) { servos_[i].silent = silent; }
-void ServoEmulator::set_late(std::size_t i, bool late) { servos_[i].late = late; }
-void ServoEmulator::raise_hardware_error(std::size_t i, std::uint8_t bits) {
+void EmulatedServos::set_silent(std::size_t i, bool silent) { servos_[i].silent = silent; }
+void EmulatedServos::set_late(std::size_t i, bool late) { servos_[i].late = late; }
+void EmulatedServos::raise_hardware_error(std::size_t i, std::uint8_t bits) {
   servos_[i].table[dx::address::hardware_error_status] = bits;
 }
-void ServoEmulator::set_model_number(std::size_t i, std::uint16_t model) {
+void EmulatedServos::set_model_number(std::size_t i, std::uint16_t model) {
   put16(&servos_[i].table[dx::address::model_number], model);
 }
 
-}  // namespace turner::sil
+}  // namespace turner::hal::dynamixel
