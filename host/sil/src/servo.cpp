@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "turner/hal/dynamixel/servo_config.hpp"
 #include "turner/robot/crane_x7.hpp"
 
 namespace turner::sil {
@@ -11,6 +12,15 @@ namespace turner::sil {
 ServoParameters crane_x7_servos() {
   ServoParameters p;
   for (std::size_t i = 0; i < kJointCount; ++i) p.torque_limit[i] = crane_x7::kStallTorque[i];
+  return p;
+}
+
+ServoParameters crane_x7_servos_in_current_steps() {
+  ServoParameters p = crane_x7_servos();
+  const hal::dynamixel::ArmServoConfig dxl = hal::dynamixel::crane_x7_servos();
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    p.torque_step[i] = static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) * static_cast<double>(hal::dynamixel::kCurrentUnit_A);
+  }
   return p;
 }
 
@@ -25,7 +35,9 @@ void ServoBank::command(const PerJoint<float>& torque) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const double limit = parameters_.torque_limit[i];
     // A non-finite command is what a corrupted packet would carry: the servo refuses it.
-    const double requested = std::isfinite(torque[i]) ? static_cast<double>(torque[i]) : 0.0;
+    double requested = std::isfinite(torque[i]) ? static_cast<double>(torque[i]) : 0.0;
+    const double step = parameters_.torque_step[i];
+    if (step > 0.0) requested = std::round(requested / step) * step;
     pending_[i] = std::clamp(requested * parameters_.torque_constant_ratio, -limit, limit);
   }
 }

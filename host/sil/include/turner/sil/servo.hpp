@@ -14,9 +14,15 @@ struct ServoParameters {
   double counts_per_rev = 4096.0;
   double torque_constant_ratio = 1.0;  // real torque constant / the firmware's assumed one
   PerJoint<double> torque_limit{};     // the current limit as a torque [N·m]
+  // The servo's current resolution as a torque step [N·m]; 0: continuous. A Dynamixel takes
+  // its goal current in 2.69 mA units: 4.8 mN·m on an XM430-W350, 6.5 on the XM540-W270.
+  PerJoint<double> torque_step{};
 };
 
 ServoParameters crane_x7_servos();
+// The same with the goal current in the servos' own 2.69 mA steps (what the Dynamixel path
+// gets through its protocol), for comparing the two paths.
+ServoParameters crane_x7_servos_in_current_steps();
 
 class ServoBank {
  public:
