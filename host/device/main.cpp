@@ -6,7 +6,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <sched.h>
+
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <csignal>
 #include <fstream>
 #include <iterator>
@@ -104,12 +108,26 @@ void set_up(DynamixelBus& bus, const hal::sil::SerialPortLink& leader, const hal
   }
 }
 
+// A 2 ms loop on a desktop kernel: real-time priority where the user may have it (root, or
+// an rtprio limit), so that a busy machine does not steal whole periods from the servos.
+void ask_for_real_time(const char* who) {
+  sched_param p{};
+  p.sched_priority = 50;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) == 0) {
+    fmt::print("{}: running at real-time priority (SCHED_FIFO 50)\n", who);
+  } else {
+    fmt::print("{}: no real-time priority ({}); periods may be missed on a busy machine: run as root or set an "
+               "rtprio limit\n", who, std::strerror(errno));
+  }
+}
+
 int run_dynamixel(const std::string& leader_path, const std::string& follower_path, std::uint32_t baud,
                   const std::string& can_interface, const device::DeviceParts& parts) {
   hal::dynamixel::ArmServoConfig servos = hal::dynamixel::crane_x7_servos();
   servos.baud = baud;
   hal::sil::SerialPortLink leader(leader_path, baud), follower(follower_path, baud);
   DynamixelBus bus(leader, follower, servos, servos);
+  ask_for_real_time("turner-device");
   set_up(bus, leader, follower);
   fmt::print("turner-device: servos set up on {} (leader) and {} (follower) at {} baud\n", leader_path, follower_path,
              baud);

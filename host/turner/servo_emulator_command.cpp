@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 #include <poll.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -108,6 +109,12 @@ int run(const Options& o) {
   fmt::print("turner servo-emulator: leader bus on {}, follower bus on {} (Protocol 2.0, IDs 2-9)\n", leader->pty.path(),
              follower->pty.path());
   std::fflush(stdout);
+  // The servos answer within the firmware's period even on a busy machine, where allowed.
+  sched_param priority{};
+  priority.sched_priority = 50;
+  if (sched_setscheduler(0, SCHED_FIFO, &priority) != 0) {
+    fmt::print("turner servo-emulator: no real-time priority; on a busy machine replies may come late\n");
+  }
   std::signal(SIGINT, [](int) { g_stop = true; });
   std::signal(SIGTERM, [](int) { g_stop = true; });
 

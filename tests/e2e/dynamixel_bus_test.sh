@@ -14,7 +14,11 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+fail() {
+  echo "FAIL: $*" >&2
+  for f in "$work"/*.out; do echo "--- $f"; cat "$f"; done >&2
+  exit 1
+}
 wait_for() {  # FILE PATTERN
   for _ in $(seq 100); do
     if grep -q "$2" "$1"; then return 0; fi

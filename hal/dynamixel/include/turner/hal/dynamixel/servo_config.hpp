@@ -29,8 +29,10 @@ struct ArmServoConfig {
   // The servos stop on their own after this long without an instruction [20 ms units]: the
   // last line of defence when the controller itself dies.
   std::uint8_t watchdog_20ms = 5;
-  // How long a setup instruction waits for its reply, and how often it is tried.
-  std::uint32_t reply_timeout_us = 5000;
+  // How long a setup instruction waits for its reply, and how often it is tried: generous,
+  // since setup runs once before the loop (a servo answers in about 0.1 ms; a slow link, an
+  // emulator or QEMU's UART model, takes milliseconds).
+  std::uint32_t reply_timeout_us = 20000;
   std::uint8_t attempts = 3;
   std::uint32_t baud = 3'000'000;
 };
