@@ -1,5 +1,7 @@
 #include "turner/sil/demonstration.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -16,6 +18,35 @@ namespace {
 constexpr double kPeriod_s = 0.002;
 // After the plan ends the arms rest a moment so that the object settles before the end image.
 constexpr double kSettle_s = 0.6;
+
+// The least-squares plane z = a·x + b·y + c through points; its tilt from level.
+class PlaneFit {
+ public:
+  void add(double x, double y, double z) {
+    const double v[3] = {x, y, 1.0};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m_[r][c] += v[r] * v[c];
+      rhs_[r] += v[r] * z;
+    }
+    ++n_;
+  }
+  [[nodiscard]] double tilt_rad() const {
+    if (n_ < 3) return 0.0;
+    Eigen::Matrix3d m;
+    Eigen::Vector3d rhs;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m(r, c) = m_[r][c];
+      rhs(r) = rhs_[r];
+    }
+    const Eigen::Vector3d p = m.ldlt().solve(rhs);
+    return std::atan(std::hypot(p(0), p(1)));
+  }
+
+ private:
+  double m_[3][3] = {};
+  double rhs_[3] = {};
+  std::size_t n_ = 0;
+};
 
 }  // namespace
 
@@ -95,16 +126,36 @@ bool SilSession::judge_success(const Cameras::Rgbd& tray) const {
   // Colour says "pancake"; depth says where: only pixels whose surface lies over the tray's
   // inner area, at most kOnTrayHeight_m above its floor, count. An object still on the turner,
   // hanging over the tray's rim, on the table beside it or on the plate's edge in view is
-  // not put.
+  // not put. And most of the object must be over the tray rather than lying on something
+  // else, and it must lie flat (its surface, fitted to the depth points, within kMaxTilt of
+  // level): one propped between the tray and the hot plate's rim is not put; one leaning on
+  // the tray's low lip (at most 8° for a pancake), or overhanging its edge, is.
+  constexpr double kLipMargin_m = 0.005;
   const std::vector<Cameras::Point> at = cameras_->points(*world_, CameraView::tray, tray.depth_m);
-  vision::Image on_tray = tray.image;
+  vision::Image on_tray = tray.image, over_tray = tray.image, elsewhere = tray.image;
+  const vision::Image colour = vision::mask_image(tray.image, vision::HsvRange{});
+  PlaneFit plane;
   for (std::size_t i = 0; i < at.size(); ++i) {
-    const bool inside = std::abs(at[i].x - Tray::kCenterX_m) < Tray::kHalfX_m &&
-                        std::abs(at[i].y - Tray::kCenterY_m) < Tray::kHalfY_m;
+    const double dx = std::abs(at[i].x - Tray::kCenterX_m), dy = std::abs(at[i].y - Tray::kCenterY_m);
+    const bool inside = dx < Tray::kHalfX_m && dy < Tray::kHalfY_m;
+    const bool over = dx < Tray::kHalfX_m + kLipMargin_m && dy < Tray::kHalfY_m + kLipMargin_m;
+    const bool over_plate = std::abs(at[i].x - HotPlate::kCenterX_m) < HotPlate::kHalfX_m &&
+                            std::abs(at[i].y - HotPlate::kCenterY_m) < HotPlate::kHalfY_m;
     const double height = at[i].z - Tray::kSurfaceZ_m;
+    // Lying on what is beneath it: the hot plate, or the table (at z = 0).
+    const double below = at[i].z - (over_plate ? HotPlate::kSurfaceZ_m : 0.0);
+    const bool lying_elsewhere = !over && below > -0.005 && below < kOnTrayHeight_m;
+    const bool low_over_tray = over && height < kOnTrayHeight_m + Tray::kLipHeight_m;
     if (!inside || height < -0.005 || height > kOnTrayHeight_m) std::fill_n(&on_tray.rgb[3 * i], 3, std::uint8_t{0});
+    if (!low_over_tray) std::fill_n(&over_tray.rgb[3 * i], 3, std::uint8_t{0});
+    if (!lying_elsewhere) std::fill_n(&elsewhere.rgb[3 * i], 3, std::uint8_t{0});
+    if (colour.rgb[3 * i] != 0 && (low_over_tray || lying_elsewhere || below < kOnTrayHeight_m)) plane.add(at[i].x, at[i].y, at[i].z);
   }
-  return vision::binarise(on_tray, vision::HsvRange{}, tray_region_).count >= kSuccessPixels;
+  const int in_tray = vision::binarise(on_tray, vision::HsvRange{}, tray_region_).count;
+  const int on = vision::binarise(over_tray, vision::HsvRange{}).count;
+  const int off = vision::binarise(elsewhere, vision::HsvRange{}).count;
+  return in_tray >= kSuccessPixels && static_cast<double>(on) >= kOnTrayShare * static_cast<double>(on + off) &&
+         plane.tilt_rad() <= kMaxTilt_rad;
 }
 
 bool SilSession::judge_tray(vision::Image& image) {

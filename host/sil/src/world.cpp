@@ -142,19 +142,37 @@ bool World::object_touches_tray() const { return touching(object_body_, tray_bod
 bool World::turner_touches_tray() const { return touching(blade_body_, tray_body_); }
 
 bool World::object_rests_on_tray() const {
-  bool on_tray = false;
+  // Resting on the tray: the tray carries (nearly) all of the object's weight, the object is
+  // still, and it lies flat in the tray (its centre over the floor, low, its face within
+  // kMaxRestingTilt_rad of level). A blade that still
+  // touches the object's edge does not make it "not on the tray"; one that still holds part
+  // of it up does, as does the hot plate's rim, and so does balancing on the tray's lip.
+  double tray_support = 0.0, other_support = 0.0;
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
     const int b1 = model_->geom_bodyid[con.geom1];
     const int b2 = model_->geom_bodyid[con.geom2];
     const int other = b1 == object_body_ ? b2 : (b2 == object_body_ ? b1 : -1);
     if (other < 0 || con.dist > 0.0) continue;
-    if (other != tray_body_) return false;  // still on the turner, the plate or the table
-    on_tray = true;
+    mjtNum f[6];
+    mj_contactForce(model_, data_, c, f);
+    // The normal force's vertical part: the frame's first row is the contact normal.
+    const double lift = std::abs(f[0] * con.frame[2]);
+    (other == tray_body_ ? tray_support : other_support) += lift;
   }
+  const double weight = model_->body_subtreemass[object_body_] * std::abs(model_->opt.gravity[2]);
   const double* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[object_body_]];
   const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return on_tray && speed < 0.01;
+  const ObjectPose p = object_pose();
+  const bool in_tray = std::abs(p.x_m - Tray::kCenterX_m) < Tray::kHalfX_m &&
+                       std::abs(p.y_m - Tray::kCenterY_m) < Tray::kHalfY_m && p.z_m < Tray::kSurfaceZ_m + kInTrayHeight_m;
+  // The object's own z axis (its face normal) against the vertical, either way up: a
+  // pancake flipped over by a fast put lies on the tray as well.
+  const double normal_z = 1.0 - 2.0 * (p.qx * p.qx + p.qy * p.qy);
+  const bool flat = std::abs(normal_z) >= std::cos(kMaxRestingTilt_rad);
+
+  return tray_support >= kTraySupportShare * weight && other_support <= (1.0 - kTraySupportShare) * weight &&
+         speed < 0.01 && in_tray && flat;
 }
 
 World::Frame World::blade_frame() const {

@@ -44,6 +44,12 @@ OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng);
 inline constexpr int kSuccessPixels = 500;
 // What lies on the tray: the thickest object (the hamburger steak, 2 cm) with a margin.
 inline constexpr double kOnTrayHeight_m = 0.03;
+// The share of the object's pixels that must be over the tray rather than lying on the hot
+// plate or the table: an object half on the tray, half on the plate's rim, is not put.
+inline constexpr double kOnTrayShare = 0.8;
+// How far from level a put object may lie: a pancake resting on the tray's floor and its
+// 12 mm lip is tilted at most 8°; one propped against the hot plate's rim far more.
+inline constexpr double kMaxTilt_rad = 15.0 * 3.14159265358979 / 180.0;
 // The completion-time detector for these arms: pressing down on the tray makes θ2's reaction
 // torque negative in the servos' angle convention; the tray lies at θ1 < −0.45 rad.
 task::CompletionTimeParameters sil_completion_time_parameters();
@@ -69,8 +75,10 @@ class SilSession {
   // The plate image's object centroid in plate coordinates; nothing when no object is seen.
   [[nodiscard]] std::optional<PlanarPosition> locate(const vision::Image& plate_image) const;
   // The paper's rule on the tray image, counting only pixels whose depth puts them on the
-  // tray: over its inner area, within kOnTrayHeight_m of its floor. A pancake still held on
-  // the turner above the tray, or lying beside it, can be in the picture but is not on it.
+  // tray: over its inner area, within kOnTrayHeight_m of its floor; and kOnTrayShare of the
+  // object's pixels must be over the tray rather than on the plate or the table. A pancake
+  // still held on the turner above the tray, or lying beside it or across the plate's rim, is
+  // in the picture but not on it.
   [[nodiscard]] bool judge_success(const Cameras::Rgbd& tray) const;
   // Takes the tray camera's colour and depth, judges them; the colour image is kept in image.
   bool judge_tray(vision::Image& image);

@@ -52,10 +52,18 @@ class World {
   [[nodiscard]] const ObjectSpec& object() const { return object_; }
 
   // Ground truth for the paper's measurements: whether the object touches the tray now, and
-  // whether it rests on it (supported by the tray alone, nearly still).
+  // whether it rests on it (the tray carrying kTraySupportShare of its weight, nearly still).
   [[nodiscard]] bool object_touches_tray() const;
   [[nodiscard]] bool turner_touches_tray() const;
   [[nodiscard]] bool object_rests_on_tray() const;
+  // The share of the object's weight the tray must carry for it to rest there.
+  static constexpr double kTraySupportShare = 0.9;
+  // How high the object's centre may be above the tray's floor when it lies in the tray: the
+  // thickest object (2 cm) leaning on the 12 mm lip.
+  static constexpr double kInTrayHeight_m = 0.025;
+  // How far from level an object lying in the tray may be: resting on the floor and the
+  // 12 mm lip tilts a pancake by at most 8°; propped against something it is more.
+  static constexpr double kMaxRestingTilt_rad = 15.0 * 3.14159265358979 / 180.0;
 
   // Position and orientation (3×3, row-major, columns = blade length, width, normal) of the
   // turner blade's centre.
