@@ -10,6 +10,7 @@ add_library(turner_nn_host STATIC
   src/bptt.cpp
   src/byte_io.cpp
   src/checkpoint.cpp
+  src/compensated_rounding.cpp
   src/dataset_split.cpp
   src/demonstrations.cpp
   src/episode_sequences.cpp

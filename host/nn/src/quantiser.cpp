@@ -9,6 +9,7 @@
 #include "turner/nn/fixed_point.hpp"
 #include "turner/nn/int8_rows.hpp"
 #include "turner/nn_host/bptt.hpp"
+#include "turner/nn_host/compensated_rounding.hpp"
 #include "turner/nn_host/float_export.hpp"
 
 namespace turner::nn_host {
@@ -41,11 +42,6 @@ RowMultiplier to_multiplier(double value) {
   return {static_cast<std::int32_t>(m), static_cast<std::uint8_t>(shift)};
 }
 
-std::int8_t quantise(double w, double scale) {
-  const double q = std::round(w / scale);
-  return static_cast<std::int8_t>(std::clamp(q, -double(fx::kWeightMax), double(fx::kWeightMax)));
-}
-
 std::uint32_t integer_bits_for(double magnitude) {
   std::uint32_t bits = 0;
   while (std::ldexp(1.0, static_cast<int>(bits)) <= magnitude) ++bits;
@@ -59,8 +55,12 @@ Calibration calibrate(const Parameters<float>& p, const std::vector<SequenceData
   Calibration c;
   c.max_abs_cell.assign(shape.layers, 0.0f);
   for (std::size_t l = 0; l < shape.layers; ++l) {
-    c.mean_columns.push_back(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(shape.layer_inputs(l) + shape.units)));
+    const auto columns_l = static_cast<Eigen::Index>(shape.layer_inputs(l) + shape.units);
+    c.mean_columns.push_back(Eigen::VectorXd::Zero(columns_l));
+    c.second_moments.push_back(Eigen::MatrixXd::Zero(columns_l, columns_l));
   }
+  const auto H = static_cast<Eigen::Index>(shape.units);
+  c.top_second_moment = Eigen::MatrixXd::Zero(H, H);
   double columns = 0.0;
   Bptt<float> bptt;
   constexpr std::size_t kBatch = 100;
@@ -80,9 +80,14 @@ Calibration calibrate(const Parameters<float>& p, const std::vector<SequenceData
         Eigen::VectorXd& mean = c.mean_columns[l];
         const Eigen::Index in = static_cast<Eigen::Index>(shape.layer_inputs(l));
         const auto x = l == 0 ? bptt.inputs().middleCols(col, n) : bptt.hidden(l - 1).middleCols(col + B, n);
-        mean.head(in) += x.cast<double>().rowwise().sum();
-        mean.tail(mean.size() - in) += bptt.hidden(l).middleCols(col, n).cast<double>().rowwise().sum();
+        Eigen::MatrixXd v(mean.size(), n);
+        v.topRows(in) = x.cast<double>();
+        v.bottomRows(mean.size() - in) = bptt.hidden(l).middleCols(col, n).cast<double>();
+        mean += v.rowwise().sum();
+        c.second_moments[l].noalias() += v * v.transpose();
       }
+      const Eigen::MatrixXd top = bptt.hidden(shape.layers - 1).middleCols(col + B, n).cast<double>();
+      c.top_second_moment.noalias() += top * top.transpose();
       columns += static_cast<double>(n);
     }
     for (std::size_t l = 0; l < shape.layers; ++l) {
@@ -90,13 +95,15 @@ Calibration calibrate(const Parameters<float>& p, const std::vector<SequenceData
     }
   }
   for (Eigen::VectorXd& mean : c.mean_columns) mean /= columns;
+  for (Eigen::MatrixXd& m : c.second_moments) m /= columns;
+  c.top_second_moment /= columns;
   return c;
 }
 
 FixedFormats choose_formats(const Calibration& c) {
   FixedFormats f;
   constexpr std::uint32_t kMaxHeadroomLog2 = 4;
-  f.input_headroom_log2 = std::clamp<std::uint32_t>(integer_bits_for(c.max_abs_input), 1, kMaxHeadroomLog2);
+  f.input_headroom_log2 = std::clamp<std::uint32_t>(integer_bits_for(2.0 * c.max_abs_input), 1, kMaxHeadroomLog2);
   for (const float cell : c.max_abs_cell) {
     const std::uint32_t integer_bits = integer_bits_for(1.25 * cell);
     f.cell_frac_bits.push_back(static_cast<std::uint32_t>(
@@ -107,27 +114,11 @@ FixedFormats choose_formats(const Calibration& c) {
 
 namespace {
 
-// One part (W_x or W_h) of a gate row: its scale and int8 codes, and what its rounding
-// shifts the pre-activation by on average.
-struct QuantisedPart {
-  double scale = 1.0;
-  std::vector<std::int8_t> codes;
-  double mean_error = 0.0;
-};
-
-// weights are the real values as applied to inputs stored ×1/gain, means the inputs' means.
-QuantisedPart quantise_part(const std::vector<double>& weights, double gain, const Eigen::VectorXd& means,
-                            Eigen::Index first_mean) {
-  QuantisedPart q;
+// max |w| / 127 of a row part's weights as applied to inputs stored ×1/gain.
+double part_scale(const std::vector<double>& weights, std::size_t first, std::size_t end, double gain) {
   double largest = 0.0;
-  for (const double w : weights) largest = std::max(largest, std::abs(w * gain));
-  if (largest > 0.0) q.scale = largest / fx::kWeightMax;
-  for (std::size_t c = 0; c < weights.size(); ++c) {
-    q.codes.push_back(quantise(weights[c] * gain, q.scale));
-    const double represented = q.codes.back() * q.scale / gain;
-    q.mean_error += (weights[c] - represented) * means(first_mean + static_cast<Eigen::Index>(c));
-  }
-  return q;
+  for (std::size_t c = first; c < end; ++c) largest = std::max(largest, std::abs(weights[c] * gain));
+  return largest > 0.0 ? largest / fx::kWeightMax : 1.0;
 }
 
 }  // namespace
@@ -147,28 +138,40 @@ std::vector<std::uint8_t> export_int8_blob(const Parameters<float>& p, const Min
     const nn::blob::LayerLayout& at = w.layout().layers[l];
     const std::size_t in = s.layer_inputs(l);
     const Eigen::VectorXd& means = calibration.mean_columns[l];
+    const CompensatedRounding rounding(calibration.second_moments[l], formats.rounding_damping);
+    const double gain = l == 0 ? input_gain : 1.0;
     w.put<std::uint32_t>(at.cell_frac_bits, 0, formats.cell_frac_bits[l]);
     for (std::size_t j = 0; j < H; ++j) {
       const std::size_t block = j * nn::kGates * (in + H);
       for (std::size_t g = 0; g < nn::kGates; ++g) {
         const std::size_t blob_row = nn::blob::gate_row(j, g);
         const auto trained = static_cast<Eigen::Index>(g * H + j);
-        std::vector<double> wx(in), wh(H);
-        for (std::size_t c = 0; c < in; ++c) wx[c] = p.wx(l)(trained, Eigen::Index(c));
-        for (std::size_t c = 0; c < H; ++c) wh[c] = p.wh(l)(trained, Eigen::Index(c));
-        const QuantisedPart x = quantise_part(wx, l == 0 ? input_gain : 1.0, means, 0);
-        const QuantisedPart h = quantise_part(wh, 1.0, means, static_cast<Eigen::Index>(in));
-        for (std::size_t c = 0; c < in; ++c) w.put(at.weights, block + fx::interleaved_offset(nn::kGates, g, c), x.codes[c]);
+        std::vector<double> row(in + H);
+        for (std::size_t c = 0; c < in; ++c) row[c] = p.wx(l)(trained, Eigen::Index(c));
+        for (std::size_t c = 0; c < H; ++c) row[in + c] = p.wh(l)(trained, Eigen::Index(c));
+        // Codes count steps of the stored inputs (x / gain): scale / gain in real units.
+        const double scale_x = part_scale(row, 0, in, gain), scale_h = part_scale(row, in, in + H, 1.0);
+        std::vector<double> step(in + H, scale_h);
+        std::fill_n(step.begin(), in, scale_x / gain);
+        const std::vector<std::int32_t> codes = rounding.round_row(row, step, fx::kWeightMax);
+        double mean_error = 0.0;
+        for (std::size_t c = 0; c < in + H; ++c) {
+          mean_error += (row[c] - codes[c] * step[c]) * means(static_cast<Eigen::Index>(c));
+        }
+        for (std::size_t c = 0; c < in; ++c) {
+          w.put(at.weights, block + fx::interleaved_offset(nn::kGates, g, c), static_cast<std::int8_t>(codes[c]));
+        }
         for (std::size_t c = 0; c < H; ++c) {
-          w.put(at.weights, block + nn::kGates * in + fx::interleaved_offset(nn::kGates, g, c), h.codes[c]);
+          w.put(at.weights, block + nn::kGates * in + fx::interleaved_offset(nn::kGates, g, c),
+                static_cast<std::int8_t>(codes[in + c]));
         }
         // acc · scale / 2^15 is the pre-activation; in Q3.12 that is acc · scale / 8.
-        const RowMultiplier mx = to_multiplier(x.scale / 8.0), mh = to_multiplier(h.scale / 8.0);
+        const RowMultiplier mx = to_multiplier(scale_x / 8.0), mh = to_multiplier(scale_h / 8.0);
         w.put(at.multiplier_x, blob_row, mx.multiplier);
         w.put(at.shift_x, blob_row, mx.shift);
         w.put(at.multiplier_h, blob_row, mh.multiplier);
         w.put(at.shift_h, blob_row, mh.shift);
-        const double bias = static_cast<double>(p.b(l)(trained)) + x.mean_error + h.mean_error;
+        const double bias = static_cast<double>(p.b(l)(trained)) + mean_error;
         const double bias_q12 = std::round(std::ldexp(bias, fx::kGateFracBits));
         if (std::abs(bias_q12) > fx::kMaxBiasQ12) {
           throw std::invalid_argument(
@@ -178,13 +181,14 @@ std::vector<std::uint8_t> export_int8_blob(const Parameters<float>& p, const Min
       }
     }
   }
+  const CompensatedRounding output_rounding(calibration.top_second_moment, formats.rounding_damping);
   for (std::size_t k = 0; k < nn::kOutputs; ++k) {
-    double largest = 0.0;
-    for (std::size_t j = 0; j < H; ++j) largest = std::max(largest, std::abs(double(p.wy()(Eigen::Index(k), Eigen::Index(j)))));
-    const double scale = largest > 0.0 ? largest / fx::kWeightMax : 1.0;
+    std::vector<double> row(H);
+    for (std::size_t j = 0; j < H; ++j) row[j] = p.wy()(Eigen::Index(k), Eigen::Index(j));
+    const double scale = part_scale(row, 0, H, 1.0);
+    const std::vector<std::int32_t> codes = output_rounding.round_row(row, std::vector<double>(H, scale), fx::kWeightMax);
     for (std::size_t j = 0; j < H; ++j) {
-      w.put(w.layout().output_weights, k * H + fx::interleaved_offset(1, 0, j),
-            quantise(p.wy()(Eigen::Index(k), Eigen::Index(j)), scale));
+      w.put(w.layout().output_weights, k * H + fx::interleaved_offset(1, 0, j), static_cast<std::int8_t>(codes[j]));
     }
     w.put(w.layout().output_scale, k, static_cast<float>(scale / 32768.0));
     w.put(w.layout().output_bias, k, p.by()(Eigen::Index(k)));
