@@ -248,11 +248,15 @@ class Application {
     if constexpr (hal::ReportsJointFaults<Bus>) safe_fault_ = bus_.fault();
   }
 
-  // The fault that put the device in SAFE while it is there, else the bus's current one.
+  // The fault that put the device in SAFE while it is there (with what the bus has learnt of
+  // it since, e.g. a hardware error's bits), else the bus's current one.
   [[nodiscard]] wire::JointFault joint_fault() const {
-    if (mode_ == wire::Mode::safe) return safe_fault_;
-    if constexpr (hal::ReportsJointFaults<Bus>) return bus_.fault();
-    return wire::JointFault{};
+    if constexpr (hal::ReportsJointFaults<Bus>) {
+      const wire::JointFault& now = bus_.fault();
+      const bool same = now.kind == safe_fault_.kind && now.arm == safe_fault_.arm && now.servo_id == safe_fault_.servo_id;
+      if (mode_ != wire::Mode::safe || same) return now;
+    }
+    return safe_fault_;
   }
 
   std::optional<wire::DeviceError> request_mode(wire::Mode m) {
