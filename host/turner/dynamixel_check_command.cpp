@@ -25,19 +25,6 @@ struct Options {
   double perturbation = 0.002;
 };
 
-double rms_theta(const std::vector<control::ArmResponse>& a, const std::vector<control::ArmResponse>& b) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    for (std::size_t j = 0; j < kJointCount; ++j) {
-      const double d = static_cast<double>(a[k].theta[j]) - static_cast<double>(b[k].theta[j]);
-      sum += d * d;
-      ++n;
-    }
-  }
-  return n == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(n));
-}
-
 struct Tally {
   int episodes = 0, same_success = 0, both_success = 0, timed = 0;
   double worst_dt = 0.0, sum_dt = 0.0, worst_rms = 0.0;
@@ -52,7 +39,7 @@ struct Tally {
       sum_dt += dt;
       worst_dt = std::max(worst_dt, dt);
     }
-    worst_rms = std::max(worst_rms, rms_theta(sil.follower, dxl.follower));
+    worst_rms = std::max(worst_rms, sil::theta_rms_difference(sil.follower, dxl.follower));
   }
   void print(const char* what) const {
     fmt::print("{}: {} episodes, same success {} of {}; both successful {}; |t_f difference| over {} timed: mean {:.1f} ms, "
@@ -68,7 +55,7 @@ std::string tf(const dataset::Episode& e) {
 
 void line(const dataset::Episode& sil, const dataset::Episode& dxl, const char* other = "Dynamixel") {
   fmt::print("  {:<28} SIL {} t_f {}   {} {} t_f {}   θ RMS {:.4f} rad\n", sil.id, sil.success ? "ok  " : "fail", tf(sil),
-             other, dxl.success ? "ok  " : "fail", tf(dxl), rms_theta(sil.follower, dxl.follower));
+             other, dxl.success ? "ok  " : "fail", tf(dxl), sil::theta_rms_difference(sil.follower, dxl.follower));
   std::fflush(stdout);
 }
 

@@ -2,7 +2,9 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +27,19 @@ PerJoint<float> as_float(const PerJoint<double>& v) {
   PerJoint<float> out{};
   for (std::size_t i = 0; i < kJointCount; ++i) out[i] = static_cast<float>(v[i]);
   return out;
+}
+
+double theta_rms_difference(const std::vector<control::ArmResponse>& a, const std::vector<control::ArmResponse>& b) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      const double d = static_cast<double>(a[k].theta[j]) - static_cast<double>(b[k].theta[j]);
+      sum += d * d;
+      ++n;
+    }
+  }
+  return n == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(n));
 }
 
 namespace {

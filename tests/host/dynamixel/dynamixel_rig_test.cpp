@@ -6,12 +6,10 @@
 
 #include <cmath>
 
-#include "../nn/random_model.hpp"
+#include "../support/holding_model.hpp"
 #include "turner/firmware/application.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/hal/sil/packet_pipe.hpp"
-#include "turner/nn_host/float_export.hpp"
-#include "turner/nn_host/quantiser.hpp"
 #include "turner/sil/autonomous_trial.hpp"
 #include "turner/sil/demonstration_set.hpp"
 #include "turner/sil/dynamixel_rig.hpp"
@@ -22,19 +20,6 @@ namespace turner {
 namespace {
 
 using sil::DynamixelRig;
-
-double rms_difference(const std::vector<control::ArmResponse>& a, const std::vector<control::ArmResponse>& b) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    for (std::size_t j = 0; j < kJointCount; ++j) {
-      const double d = static_cast<double>(a[k].theta[j]) - static_cast<double>(b[k].theta[j]);
-      sum += d * d;
-      ++n;
-    }
-  }
-  return std::sqrt(sum / static_cast<double>(n));
-}
 
 sil::DemonstrationSpec demonstration(sil::GridPosition where, double T, double mass_kg) {
   for (const sil::DemonstrationCondition& c : sil::paper_demonstration_set()) {
@@ -60,45 +45,15 @@ TEST(DynamixelRig, ADemonstrationMatchesTheSilJointBus) {
   ASSERT_GT(over_bus.measured_completion_time_s, 0.0);
   EXPECT_NEAR(over_bus.measured_completion_time_s, direct.measured_completion_time_s, 0.02);
   ASSERT_EQ(over_bus.follower.size(), direct.follower.size());
-  EXPECT_LT(rms_difference(over_bus.follower, direct.follower), 0.01) << "rad";
+  EXPECT_LT(sil::theta_rms_difference(over_bus.follower, direct.follower), 0.01) << "rad";
   EXPECT_EQ(rig.servos(hal::Arm::follower).sync_reads(), rig.servos(hal::Arm::follower).sync_writes());
   EXPECT_EQ(rig.servos(hal::Arm::follower).bad_packets(), 0u);
 }
 
-// θ1, θ2, θ4…θ8 of the SIL arms' resting pose, and an untrained network whose outputs lie
-// around it: the trial holds the arm about there, through the firmware's autonomous mode.
-constexpr std::array<float, 7> kHome = {0.0f, 0.594f, -2.507f, 0.0f, -1.244f, 0.0f, 0.301f};
-
+// An untrained network whose outputs lie around the SIL arms' resting pose: the trial holds
+// the arm about there, through the firmware's autonomous mode.
 std::vector<std::uint8_t> holding_model() {
-  nn_host::MinMax m;
-  for (std::size_t j = 0; j < 7; ++j) {
-    m.input_min[j] = kHome[j] - 0.02f;
-    m.input_max[j] = kHome[j] + 0.02f;
-    m.input_min[7 + j] = -0.2f;
-    m.input_max[7 + j] = 0.2f;
-    m.input_min[14 + j] = -1.0f;
-    m.input_max[14 + j] = 1.0f;
-  }
-  m.input_min[21] = 0.4f;
-  m.input_max[21] = 0.6f;
-  m.input_min[22] = -0.1f;
-  m.input_max[22] = 0.1f;
-  m.input_min[23] = 3.0f;
-  m.input_max[23] = 13.0f;
-  for (std::size_t i = 0; i < nn::kOutputs; ++i) {
-    m.output_min[i] = m.input_min[i % nn::kResponseValues];
-    m.output_max[i] = m.input_max[i % nn::kResponseValues];
-  }
-  const nn_host::Parameters<float> p = nn_host::test_models::parameters(2, 16, 3);
-  nn_host::Sequence s;
-  s.episode_id = "hold";
-  for (std::size_t k = 0; k < 20; ++k) {
-    for (std::size_t i = 0; i < nn::kInputs; ++i) s.inputs.push_back(0.5f * (m.input_min[i] + m.input_max[i]));
-    s.targets.insert(s.targets.end(), nn::kOutputs, 0.0f);
-  }
-  const nn_host::Calibration c = nn_host::calibrate(p, nn_host::normalise({s}, m));
-  return nn_host::export_int8_blob(p, m, {3, 3, 1, 0.01f, "rig-test"}, nn_host::choose_formats(c), c,
-                                   nn_host::test_models::first_inputs(s, 4));
+  return testing::holding_int8_model(testing::ranges_around(testing::kSilHome, 0.02f), 3, "rig-test");
 }
 
 TEST(DynamixelRig, AnAutonomousTrialMatchesTheSilJointBus) {
@@ -125,7 +80,7 @@ TEST(DynamixelRig, AnAutonomousTrialMatchesTheSilJointBus) {
   EXPECT_EQ(over_bus.episode.success, direct.episode.success);
   EXPECT_EQ(over_bus.object_end, direct.object_end);
   ASSERT_EQ(over_bus.episode.follower.size(), direct.episode.follower.size());
-  EXPECT_LT(rms_difference(over_bus.episode.follower, direct.episode.follower), 0.002) << "rad";
+  EXPECT_LT(sil::theta_rms_difference(over_bus.episode.follower, direct.episode.follower), 0.002) << "rad";
   EXPECT_EQ(over_bus.joint_fault.kind, wire::JointFaultKind::none);
   EXPECT_GT(over_bus.bus_cycle_us, 0u) << "the firmware measured its bus cycles";
   EXPECT_EQ(direct.bus_cycle_us, 0u);

@@ -12,7 +12,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
+#include "turner/control/arm_response.hpp"
 #include "turner/hal/dynamixel/dynamixel_joint_bus.hpp"
 #include "turner/hal/sil/pty_link.hpp"
 #include "turner/hal/sil/serial_port_link.hpp"
@@ -23,6 +25,10 @@ namespace turner::sil {
 
 // The plant's state as the servos measure it.
 PerJoint<float> as_float(const PerJoint<double>& v);
+
+// How far two runs of the same trial drifted apart: the RMS of their joint-angle differences
+// over all joints and the samples both have [rad]; 0 when they share none.
+double theta_rms_difference(const std::vector<control::ArmResponse>& a, const std::vector<control::ArmResponse>& b);
 
 class DynamixelRig {
  public:
