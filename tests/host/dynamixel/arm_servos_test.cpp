@@ -44,12 +44,25 @@ struct Bench {
   ArmServos<MemoryPort> arm{port, config, 1};
   std::uint32_t now_us = 0;
 
-  // Moves what the driver sent to the servos and their replies back.
-  void exchange() {
+  // What the driver sent goes to the servos; their replies are taken, not yet delivered.
+  std::vector<std::uint8_t> send_to_servos() {
     servos.receive(port.out);
     port.out.clear();
-    port.in.insert(port.in.end(), servos.outbox().begin(), servos.outbox().end());
+    return take_replies();
+  }
+  std::vector<std::uint8_t> take_replies() {
+    std::vector<std::uint8_t> replies(servos.outbox().begin(), servos.outbox().end());
     servos.clear_outbox();
+    return replies;
+  }
+  void deliver(const std::vector<std::uint8_t>& bytes) { port.in.insert(port.in.end(), bytes.begin(), bytes.end()); }
+  // Moves what the driver sent to the servos and their replies back.
+  void exchange() { deliver(send_to_servos()); }
+  // A Sync Read of the servos at rest; their replies, not yet delivered.
+  std::vector<std::uint8_t> request_at_rest() {
+    servos.set_present(PerJoint<float>{}, PerJoint<float>{}, PerJoint<float>{});
+    arm.request(now_us);
+    return send_to_servos();
   }
   SetupState run_setup() {
     for (int k = 0; k < 2000; ++k) {
@@ -169,14 +182,9 @@ TEST(DynamixelArm, AReplyAfterItsPeriodIsLate) {
 TEST(DynamixelArm, AGarbledReplyIsABadReply) {
   Bench b;
   ASSERT_EQ(b.run_setup(), SetupState::done);
-  b.servos.set_present(PerJoint<float>{}, PerJoint<float>{}, PerJoint<float>{});
-  b.arm.request(b.now_us);
-  b.servos.receive(b.port.out);
-  b.port.out.clear();
-  std::vector<std::uint8_t> replies(b.servos.outbox().begin(), b.servos.outbox().end());
+  std::vector<std::uint8_t> replies = b.request_at_rest();
   replies[10] ^= 0x40;  // inside the first status packet
-  b.port.in.insert(b.port.in.end(), replies.begin(), replies.end());
-  b.servos.clear_outbox();
+  b.deliver(replies);
   b.arm.poll(b.now_us);
   PerJoint<float> angles{};
   EXPECT_FALSE(b.arm.read_angles(angles));
@@ -210,17 +218,13 @@ TEST(DynamixelArm, AHardwareErrorIsReadBackAndStaysUntilCleared) {
 TEST(DynamixelArm, RepliesFromOtherIdsAreIgnored) {
   Bench b;
   ASSERT_EQ(b.run_setup(), SetupState::done);
-  b.servos.set_present(PerJoint<float>{}, PerJoint<float>{}, PerJoint<float>{});
-  b.arm.request(b.now_us);
-  b.servos.receive(b.port.out);
-  b.port.out.clear();
+  const std::vector<std::uint8_t> replies = b.request_at_rest();
   // A stranger's status on the bus before the arm's own.
   std::vector<std::uint8_t> stranger(packet_capacity(11));
   const std::uint8_t params[11] = {0, 1, 0, 0, 0, 0, 0, 0, 8, 0, 0};
   stranger.resize(encode(42, Instruction::status, params, stranger));
-  b.port.in.insert(b.port.in.end(), stranger.begin(), stranger.end());
-  b.port.in.insert(b.port.in.end(), b.servos.outbox().begin(), b.servos.outbox().end());
-  b.servos.clear_outbox();
+  b.deliver(stranger);
+  b.deliver(replies);
   b.arm.poll(b.now_us);
   PerJoint<float> angles{};
   EXPECT_TRUE(b.arm.read_angles(angles));
@@ -235,8 +239,7 @@ TEST(DynamixelArm, AnInstructionErrorIsNamed) {
   std::vector<std::uint8_t> bad(packet_capacity(12));
   bad.resize(encode(kBroadcastId, Instruction::sync_read, p, bad));
   b.servos.receive(bad);
-  b.port.in.insert(b.port.in.end(), b.servos.outbox().begin(), b.servos.outbox().end());
-  b.servos.clear_outbox();
+  b.deliver(b.take_replies());
   b.arm.poll(b.now_us);
   EXPECT_EQ(b.arm.fault().kind, wire::JointFaultKind::instruction_error);
   EXPECT_EQ(b.arm.fault().code, 7);
