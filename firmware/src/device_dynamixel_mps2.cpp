@@ -14,6 +14,7 @@
 #include "turner/hal/cortex_m/cmsdk_uart.hpp"
 #include "turner/hal/cortex_m/systick_clock.hpp"
 #include "turner/hal/dynamixel/dynamixel_joint_bus.hpp"
+#include "mps2_device.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/robot/crane_x7.hpp"
 #include "turner/text/text_buffer.hpp"
@@ -24,16 +25,7 @@ using namespace turner;
 using Uart = hal::cortex_m::CmsdkUart;
 using Bus = hal::dynamixel::DynamixelJointBus<Uart>;
 
-constexpr std::size_t kSlotBytes = 256 * 1024;
-constexpr std::size_t kSectorBytes = 4096;
 constexpr std::uint32_t kReplyWindow_us = 1500;
-#if defined(TURNER_CORTEX_M7)
-constexpr wire::DeviceKind kKind = wire::DeviceKind::cortex_m7;
-#else
-constexpr wire::DeviceKind kKind = wire::DeviceKind::cortex_m4f;
-#endif
-
-alignas(8) std::uint8_t g_flash_memory[firmware::kSlotCount * kSlotBytes];
 hal::cortex_m::SysTickClock g_clock;
 
 void say(const char* text) {
@@ -69,14 +61,13 @@ int main() {
       return 2;
     }
   }
-  static hal::RamFlash flash(g_flash_memory, kSectorBytes);
-  for (std::size_t s = 0; s < sizeof g_flash_memory / kSectorBytes; ++s) flash.erase_sector(s);
+  hal::RamFlash& flash = mps2::erased_slots();
   static firmware::SerialTransport<Uart> transport(host_uart);
   static firmware::DeviceEngine engine;
-  static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, kSlotBytes, engine,
+  static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, mps2::kSlotBytes, engine,
                                                                              firmware::kEngineCapacity);
   using App = firmware::Application<Bus, firmware::SerialTransport<Uart>, hal::RamFlash, hal::cortex_m::SysTickClock>;
-  static App app(bus, transport, store, engine, g_clock, controller, kKind);
+  static App app(bus, transport, store, engine, g_clock, controller, mps2::kKind);
   const auto read_servos = [](std::uint32_t window_us) {
     const std::uint32_t start = g_clock.now_us();
     bus.request(start);

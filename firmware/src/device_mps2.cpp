@@ -9,6 +9,7 @@
 #include "turner/hal/cortex_m/cmsdk_uart.hpp"
 #include "turner/hal/cortex_m/systick_clock.hpp"
 #include "turner/hal/model/model_joint_bus.hpp"
+#include "mps2_device.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/robot/crane_x7.hpp"
 
@@ -16,15 +17,6 @@ namespace {
 
 using namespace turner;
 
-constexpr std::size_t kSlotBytes = 256 * 1024;
-constexpr std::size_t kSectorBytes = 4096;
-#if defined(TURNER_CORTEX_M7)
-constexpr wire::DeviceKind kKind = wire::DeviceKind::cortex_m7;
-#else
-constexpr wire::DeviceKind kKind = wire::DeviceKind::cortex_m4f;
-#endif
-
-alignas(8) std::uint8_t g_flash_memory[firmware::kSlotCount * kSlotBytes];
 hal::cortex_m::SysTickClock g_clock;
 
 }  // namespace
@@ -37,17 +29,16 @@ int main() {
   const PerJoint<float> start = {0.0f, -0.2f, 0.0f, -2.1f, 0.0f, -0.7f, 0.0f, 0.0f};
   static hal::model::ModelJointBus bus(controller.config().leader, controller.config().follower, start,
                                        crane_x7::kControlPeriod_s);
-  static hal::RamFlash flash(g_flash_memory, kSectorBytes);
-  for (std::size_t s = 0; s < sizeof g_flash_memory / kSectorBytes; ++s) flash.erase_sector(s);
+  hal::RamFlash& flash = mps2::erased_slots();
   static hal::cortex_m::CmsdkUart uart(hal::cortex_m::kMps2Uart0);
   uart.start(16);
   static firmware::SerialTransport<hal::cortex_m::CmsdkUart> transport(uart);
   static firmware::DeviceEngine engine;
-  static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, kSlotBytes, engine,
+  static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, mps2::kSlotBytes, engine,
                                                                              firmware::kEngineCapacity);
   using App = firmware::Application<hal::model::ModelJointBus, firmware::SerialTransport<hal::cortex_m::CmsdkUart>,
                                     hal::RamFlash, hal::cortex_m::SysTickClock>;
-  static App app(bus, transport, store, engine, g_clock, controller, kKind);
+  static App app(bus, transport, store, engine, g_clock, controller, mps2::kKind);
   if (!app.start()) return 1;
   constexpr char kReady[] = "turner firmware: device on UART0, 2 ms loop running\n";
   hal::console_write({kReady, sizeof kReady - 1});
