@@ -7,26 +7,7 @@
 #   dynamixel_bus_test.sh TURNER TURNER_DEVICE M4F_DYNAMIXEL_IMAGE
 set -euo pipefail
 turner="$1" device="$2" image="$3"
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*" >&2
-  for f in "$work"/*.out; do echo "--- $f"; cat "$f"; done >&2
-  exit 1
-}
-wait_for() {  # FILE PATTERN
-  for _ in $(seq 100); do
-    if grep -q "$2" "$1"; then return 0; fi
-    sleep 0.1
-  done
-  fail "no '$2' in $1: $(cat "$1")"
-}
-pty_of() { wait_for "$1" "$2/dev/pts/"; grep -oP "$2\K/dev/pts/[0-9]+" "$1" | head -1; }
+source "$(dirname "$0")/common.sh"
 
 # The host build: idle with its bus cycle measured, then SAFE when follower θ4 goes silent.
 "$turner" servo-emulator --links "$work/bus" --seconds 60 --fault follower:4:silent@4 >"$work/emu.out" 2>&1 &

@@ -8,25 +8,7 @@
 #   serial_link_test.sh TURNER TURNER_DEVICE M4F_DEVICE_IMAGE
 set -euo pipefail
 turner="$1" device="$2" image="$3"
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# Waits for a process's output to name its pseudo-terminal.
-pty_of() {
-  for _ in $(seq 100); do
-    local p
-    p=$(grep -oP "$2\K/dev/pts/[0-9]+" "$1" || true)
-    if [[ -n "$p" ]]; then echo "$p"; return 0; fi
-    sleep 0.1
-  done
-  fail "no pseudo-terminal in $(cat "$1")"
-}
+source "$(dirname "$0")/common.sh"
 crc_of() { "$turner" model info "$1" | grep -oP 'CRC-32 \K[0-9a-f]{8}'; }
 
 small=(--synthetic --completion-times 1 --layers 1 --batch 20 --feedback-warmup 1 --epochs 1)
