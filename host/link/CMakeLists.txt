@@ -10,5 +10,5 @@ add_library(turner_link STATIC
   src/telemetry_recorder.cpp
 )
 target_include_directories(turner_link PUBLIC include)
-target_link_libraries(turner_link PUBLIC turner_common turner_dataset CLI11::CLI11 PRIVATE PkgConfig::TURNER_LIBSERIAL)
+target_link_libraries(turner_link PUBLIC turner_common turner_dataset CLI11::CLI11 PRIVATE turner_hal_sil PkgConfig::TURNER_LIBSERIAL)
 turner_host_code(turner_link)

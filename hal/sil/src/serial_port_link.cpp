@@ -35,31 +35,43 @@ LibSerial::BaudRate baud_rate(std::uint32_t baud) {
 
 }  // namespace
 
+void open_raw_serial_port(LibSerial::SerialPort& port, const std::string& path, LibSerial::BaudRate rate,
+                          const std::string& missing_hint) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no serial device at " + path + ": " + missing_hint);
+  try {
+    port.Open(path);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot open serial device " + path + ": " + e.what() +
+                             " (check permissions: the dialout group)");
+  }
+  const int fd = port.GetFileDescriptor();
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    port.Close();
+    throw std::runtime_error("serial device " + path +
+                             " is busy: another program holds it (another turner command?); stop it and retry");
+  }
+  if (!isatty(fd)) {
+    port.Close();
+    throw std::runtime_error(path + " is not a serial port (not a terminal device): check the path");
+  }
+  port.SetBaudRate(rate);
+  port.SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+  port.SetParity(LibSerial::Parity::PARITY_NONE);
+  port.SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+  port.SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+  // The traffic is binary: no echo, no line discipline, no CR/LF translation.
+  termios t{};
+  tcgetattr(fd, &t);
+  cfmakeraw(&t);
+  tcsetattr(fd, TCSANOW, &t);
+  port.FlushIOBuffers();
+}
+
 SerialPortLink::SerialPortLink(const std::string& path, std::uint32_t baud)
     : path_(path), port_(std::make_unique<LibSerial::SerialPort>()) {
   const LibSerial::BaudRate rate = baud_rate(baud);
-  if (!std::filesystem::exists(path)) {
-    throw std::runtime_error("no serial device at " + path + ": check the adapter is plugged in and the path");
-  }
-  try {
-    port_->Open(path);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot open " + path + ": " + e.what() + " (check permissions: the dialout group)");
-  }
+  open_raw_serial_port(*port_, path, rate, "check the adapter is plugged in and the path");
   fd_ = port_->GetFileDescriptor();
-  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    port_->Close();
-    throw std::runtime_error(path + " is held by another program: stop it and retry");
-  }
-  port_->SetBaudRate(rate);
-  port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
-  port_->SetParity(LibSerial::Parity::PARITY_NONE);
-  port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
-  port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
-  termios t{};
-  tcgetattr(fd_, &t);
-  cfmakeraw(&t);
-  tcsetattr(fd_, TCSANOW, &t);
   // Low latency where the driver has it (USB serial); a pseudo-terminal refuses, harmlessly.
   serial_struct ss{};
   if (ioctl(fd_, TIOCGSERIAL, &ss) == 0) {
@@ -67,7 +79,6 @@ SerialPortLink::SerialPortLink(const std::string& path, std::uint32_t baud)
     ioctl(fd_, TIOCSSERIAL, &ss);
   }
   fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
-  port_->FlushIOBuffers();
 }
 
 SerialPortLink::~SerialPortLink() {

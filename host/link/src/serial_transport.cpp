@@ -1,20 +1,16 @@
 #include "turner/link/serial_transport.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
-#include <sys/file.h>
 #include <sys/ioctl.h>
-#include <termios.h>
-#include <unistd.h>
 
 #include <libserial/SerialPort.h>
 
 #include <array>
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 
+#include "turner/hal/sil/serial_port_link.hpp"
 #include "turner/wire/messages.hpp"
 
 namespace turner::link {
@@ -50,40 +46,8 @@ SerialTransport::SerialTransport(const std::string& path, int baud)
       port_(std::make_unique<LibSerial::SerialPort>()),
       frame_buffer_(wire::kMaxSerialFrameBytes),
       decoder_(frame_buffer_) {
-  const LibSerial::BaudRate rate = baud_rate(baud);
-  if (!std::filesystem::exists(path)) {
-    throw std::runtime_error("no serial device at " + path +
-                             ": check the path (turner-device prints it; QEMU prints 'char device redirected to ...')");
-  }
-  try {
-    port_->Open(path);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot open serial device " + path + ": " + e.what() +
-                             " (check permissions: the dialout group)");
-  }
-  const int fd = port_->GetFileDescriptor();
-  // An advisory lock, so that a second tool on the same port is refused instead of stealing
-  // half of each reply.
-  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    port_->Close();
-    throw std::runtime_error("serial device " + path +
-                             " is busy: another program holds it (another turner command?); stop it and retry");
-  }
-  if (!isatty(fd)) {
-    port_->Close();
-    throw std::runtime_error(path + " is not a serial port (not a terminal device): check the path");
-  }
-  port_->SetBaudRate(rate);
-  port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
-  port_->SetParity(LibSerial::Parity::PARITY_NONE);
-  port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
-  port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
-  // The frames are binary: no echo, no line discipline, no CR/LF translation.
-  termios t{};
-  tcgetattr(fd, &t);
-  cfmakeraw(&t);
-  tcsetattr(fd, TCSANOW, &t);
-  port_->FlushIOBuffers();
+  hal::sil::open_raw_serial_port(*port_, path, baud_rate(baud),
+                                 "check the path (turner-device prints it; QEMU prints 'char device redirected to ...')");
 }
 
 SerialTransport::~SerialTransport() {

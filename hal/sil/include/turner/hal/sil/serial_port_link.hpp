@@ -13,11 +13,22 @@
 #include <span>
 #include <string>
 
+#include <termios.h>
+
 namespace LibSerial {
 class SerialPort;
+enum class BaudRate : speed_t;
 }
 
 namespace turner::hal::sil {
+
+// Opens a serial device for binary traffic, as every serial user here does: it must exist
+// (else missing_hint says where to look), be a terminal, and not be held by another program
+// (an advisory lock, so a second tool is refused instead of stealing half of each reply);
+// then raw 8N1 without flow control at the given rate, buffers flushed. Throws
+// std::runtime_error saying what was wrong and what to do; the port is closed again then.
+void open_raw_serial_port(LibSerial::SerialPort& port, const std::string& path, LibSerial::BaudRate rate,
+                          const std::string& missing_hint);
 
 class SerialPortLink {
  public:
