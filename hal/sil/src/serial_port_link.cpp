@@ -9,7 +9,9 @@
 
 #include <libserial/SerialPort.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <stdexcept>
 
 #include "turner/hal/byte_link.hpp"
@@ -17,23 +19,40 @@
 namespace turner::hal::sil {
 namespace {
 
+// The rates a Dynamixel bus runs at that libserial names.
+constexpr std::uint32_t kDynamixelRates[] = {57600, 115200, 1000000, 2000000, 3000000, 4000000};
+
 LibSerial::BaudRate baud_rate(std::uint32_t baud) {
+  const bool dynamixel = std::find(std::begin(kDynamixelRates), std::end(kDynamixelRates), baud) != std::end(kDynamixelRates);
+  const std::optional<LibSerial::BaudRate> rate = libserial_baud_rate(baud);
+  if (!dynamixel || !rate) {
+    throw std::invalid_argument("baud rate " + std::to_string(baud) +
+                                " is not one a Dynamixel bus runs at here: use 57600, 115200, 1000000, 2000000, "
+                                "3000000 (the CRANE-X7's) or 4000000");
+  }
+  return *rate;
+}
+
+}  // namespace
+
+std::optional<LibSerial::BaudRate> libserial_baud_rate(std::int64_t baud) {
   using B = LibSerial::BaudRate;
   switch (baud) {
+    case 9600: return B::BAUD_9600;
+    case 19200: return B::BAUD_19200;
+    case 38400: return B::BAUD_38400;
     case 57600: return B::BAUD_57600;
     case 115200: return B::BAUD_115200;
+    case 230400: return B::BAUD_230400;
+    case 460800: return B::BAUD_460800;
+    case 921600: return B::BAUD_921600;
     case 1000000: return B::BAUD_1000000;
     case 2000000: return B::BAUD_2000000;
     case 3000000: return B::BAUD_3000000;
     case 4000000: return B::BAUD_4000000;
-    default:
-      throw std::invalid_argument("baud rate " + std::to_string(baud) +
-                                  " is not one a Dynamixel bus runs at here: use 57600, 115200, 1000000, 2000000, "
-                                  "3000000 (the CRANE-X7's) or 4000000");
+    default: return std::nullopt;
   }
 }
-
-}  // namespace
 
 void open_raw_serial_port(LibSerial::SerialPort& port, const std::string& path, LibSerial::BaudRate rate,
                           const std::string& missing_hint) {

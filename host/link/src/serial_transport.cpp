@@ -17,25 +17,14 @@ namespace turner::link {
 namespace {
 
 LibSerial::BaudRate baud_rate(int baud) {
-  using B = LibSerial::BaudRate;
-  switch (baud) {
-    case 9600: return B::BAUD_9600;
-    case 19200: return B::BAUD_19200;
-    case 38400: return B::BAUD_38400;
-    case 57600: return B::BAUD_57600;
-    case 115200: return B::BAUD_115200;
-    case 230400: return B::BAUD_230400;
-    case 460800: return B::BAUD_460800;
-    case 921600: return B::BAUD_921600;
-    case 1000000: return B::BAUD_1000000;
-    case 2000000: return B::BAUD_2000000;
-    case 3000000: return B::BAUD_3000000;
-    case 4000000: return B::BAUD_4000000;
-    default:
-      throw std::invalid_argument("baud rate " + std::to_string(baud) +
-                                  " is not supported: use 115200, 230400, 460800, 921600, 1000000, 2000000, 3000000 "
-                                  "or 4000000 (500 Hz telemetry needs at least 460800)");
+  // The host's serial rates: what libserial names, from 9600 up.
+  const std::optional<LibSerial::BaudRate> rate = hal::sil::libserial_baud_rate(baud);
+  if (!rate) {
+    throw std::invalid_argument("baud rate " + std::to_string(baud) +
+                                " is not supported: use 115200, 230400, 460800, 921600, 1000000, 2000000, 3000000 "
+                                "or 4000000 (500 Hz telemetry needs at least 460800)");
   }
+  return *rate;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -21,6 +22,9 @@ enum class BaudRate : speed_t;
 }
 
 namespace turner::hal::sil {
+
+// libserial's name for a baud rate; nothing for rates it has no name for.
+std::optional<LibSerial::BaudRate> libserial_baud_rate(std::int64_t baud);
 
 // Opens a serial device for binary traffic, as every serial user here does: it must exist
 // (else missing_hint says where to look), be a terminal, and not be held by another program
