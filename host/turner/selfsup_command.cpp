@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -24,6 +25,7 @@ struct Options {
   std::string shard;
   std::string demos;
   std::uint64_t seed = 1;
+  std::optional<double> input_noise, position_noise, offset_noise;
   bool report_only = false;
 };
 
@@ -45,6 +47,9 @@ void run(const Options& o) {
   s.folder = o.out;
   s.protocol = selfsup::preset(o.quick ? "quick" : o.preset);
   s.protocol.seed = o.seed;
+  if (o.input_noise) s.protocol.input_noise = *o.input_noise;
+  if (o.position_noise) s.protocol.position_noise = *o.position_noise;
+  if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
   s.threads = o.threads;
   s.shard = parse_shard(o.shard);
   s.demos = o.demos;
@@ -161,6 +166,15 @@ void add_selfsup_commands(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "i/N: run only every N-th trial of the next trial stage, then stop");
   cmd->add_option("--demos", o->demos, "demonstrations folder (default: <out>/demos, collected when missing)");
   cmd->add_option("--seed", o->seed, "seed of the demonstrations, placements and training")->capture_default_str();
+  cmd->add_option("--input-noise", o->input_noise,
+                  "training: white noise on the follower inputs, normalised units (default: the preset's; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--position-noise", o->position_noise,
+                  "training: an offset per sequence on the position commands (default: the preset's; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--offset-noise", o->offset_noise,
+                  "training: an offset per sequence on the follower inputs (default: the preset's; 0: none)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--report-only", o->report_only, "only rewrite the report from what the run folder holds");
   cmd->callback([o] { run(*o); });
 

@@ -86,6 +86,20 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--through-feedback", c.through_feedback,
                  "backpropagate through the fed-back predictions (false: treat them as given inputs)")
       ->capture_default_str();
+  cmd->add_option("--input-noise", c.input_noise,
+                  "standard deviation of white noise on the follower inputs in training (normalised units; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--position-noise", c.position_noise,
+                  "standard deviation of an offset per sequence on the position commands x, y in training "
+                  "(normalised units; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--offset-noise", c.offset_noise,
+                  "standard deviation of an offset per sequence on each follower input in training "
+                  "(normalised units; 0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--clip", c.clip_norm, "gradient norm limit (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--seed", c.seed, "initialisation and shuffling seed")->capture_default_str();
   cmd->add_option("--threads", c.threads, "threads (results depend on the seed and this number only)")

@@ -73,7 +73,43 @@ double Trainer::feedback_in_epoch(std::size_t epoch) const {
   return state_.config.feedback * ramp;
 }
 
-double Trainer::batch_gradient(const std::vector<const SequenceData*>& batch, float feedback) {
+std::vector<SequenceData> Trainer::with_input_noise(const std::vector<const SequenceData*>& batch) const {
+  std::vector<SequenceData> noisy;
+  noisy.reserve(batch.size());
+  const auto sigma = static_cast<float>(state_.config.input_noise);
+  for (const SequenceData* s : batch) {
+    const auto index = static_cast<std::uint64_t>(s - training_.data());
+    SplitMix64 rng(state_.config.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^
+                   (0x9E3779B97F4A7C15ull * (index + 1)));
+    SequenceData n = *s;
+    const auto fed_back = static_cast<Eigen::Index>(state_.shape.fed_back);
+    const Eigen::Index positions =
+        state_.config.position_noise > 0.0 ? std::min<Eigen::Index>(n.inputs.rows(), fed_back + 2) : fed_back;
+    for (Eigen::Index i = fed_back; i < positions; ++i) {
+      n.inputs.row(i).array() += static_cast<float>(state_.config.position_noise * rng.gaussian());
+    }
+    if (state_.config.offset_noise > 0.0) {
+      for (Eigen::Index i = 0; i < fed_back; ++i) {
+        n.inputs.row(i).array() += static_cast<float>(state_.config.offset_noise * rng.gaussian());
+      }
+    }
+    if (sigma > 0.0f) {
+      for (Eigen::Index t = 0; t < n.inputs.cols(); ++t) {
+        for (Eigen::Index i = 0; i < fed_back; ++i) n.inputs(i, t) += sigma * static_cast<float>(rng.gaussian());
+      }
+    }
+    noisy.push_back(std::move(n));
+  }
+  return noisy;
+}
+
+double Trainer::batch_gradient(const std::vector<const SequenceData*>& batch_in, float feedback) {
+  std::vector<SequenceData> noisy;
+  std::vector<const SequenceData*> batch = batch_in;
+  if (state_.config.input_noise > 0.0 || state_.config.position_noise > 0.0 || state_.config.offset_noise > 0.0) {
+    noisy = with_input_noise(batch_in);
+    for (std::size_t i = 0; i < noisy.size(); ++i) batch[i] = &noisy[i];
+  }
   const auto dealt = deal(batch);
   const double values = static_cast<double>(values_of(batch));
   run_parallel(shards_.size(), [&](std::size_t k) {

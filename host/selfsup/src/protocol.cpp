@@ -16,6 +16,9 @@ nn_host::TrainConfig Protocol::train_config(bool fine_tuning, int threads) const
   c.units = units;
   c.learning_rate = fine_tuning ? fine_tune_learning_rate : learning_rate;
   c.batch_size = batch;
+  c.input_noise = input_noise;
+  c.position_noise = position_noise;
+  c.offset_noise = offset_noise;
   const TrainingLength& length = fine_tuning ? fine_tune : original;
   c.max_epochs = length.max_epochs;
   c.patience = length.patience;

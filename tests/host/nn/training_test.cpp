@@ -65,8 +65,47 @@ TEST_F(SineTask, SameSeedSameParameters) {
                           d.state().parameters.flat().begin()));
 }
 
-TEST_F(SineTask, ResumedRunEndsWhereAnUninterruptedOneEnds) {
+TEST_F(SineTask, InputNoiseChangesTrainingNotValidationAndRepeats) {
+  TrainConfig c = small_config();
+  const NetShape shape = sine::shape(c.layers, c.units);
+  Trainer clean(training, validation, fresh_training(c, shape, 0));
+  c.input_noise = 0.2;
+  Trainer noisy(training, validation, fresh_training(c, shape, 0));
+  Trainer again(training, validation, fresh_training(c, shape, 0));
+  // The same parameters give the same validation loss: the noise is for training only.
+  EXPECT_EQ(clean.loss(clean.state().parameters, validation), noisy.loss(noisy.state().parameters, validation));
+  const EpochRecord a = clean.run_epoch();
+  const EpochRecord b = noisy.run_epoch();
+  EXPECT_NE(a.training_loss, b.training_loss);
+  EXPECT_EQ(b.training_loss, again.run_epoch().training_loss);
+  // Another epoch draws other noise: the losses of the second epoch still repeat exactly.
+  EXPECT_EQ(noisy.run_epoch().training_loss, again.run_epoch().training_loss);
+  const auto& p = noisy.state().parameters.flat();
+  EXPECT_TRUE(std::equal(p.begin(), p.end(), again.state().parameters.flat().begin()));
+}
+
+TEST_F(SineTask, PositionAndOffsetNoiseEachChangeTraining) {
   const TrainConfig c = small_config();
+  const NetShape shape = sine::shape(c.layers, c.units);
+  Trainer clean(training, validation, fresh_training(c, shape, 0));
+  const double clean_loss = clean.run_epoch().training_loss;
+  for (const int which : {0, 1}) {
+    TrainConfig n = c;
+    (which == 0 ? n.position_noise : n.offset_noise) = 0.3;
+    Trainer a(training, validation, fresh_training(n, shape, 0));
+    Trainer b(training, validation, fresh_training(n, shape, 0));
+    const double loss = a.run_epoch().training_loss;
+    EXPECT_NE(loss, clean_loss) << which;
+    EXPECT_EQ(loss, b.run_epoch().training_loss) << which;
+  }
+}
+
+TEST_F(SineTask, ResumedRunEndsWhereAnUninterruptedOneEnds) {
+  TrainConfig c = small_config();
+  // The checkpoint keeps the noise settings, and the noise of later epochs repeats.
+  c.input_noise = 0.05;
+  c.position_noise = 0.1;
+  c.offset_noise = 0.05;
   const NetShape shape = sine::shape(c.layers, c.units);
   Trainer straight(training, validation, fresh_training(c, shape, 0));
   for (int e = 0; e < 6; ++e) straight.run_epoch();

@@ -3,6 +3,7 @@
 // standard distributions are implementation-defined).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -23,6 +24,13 @@ class SplitMix64 {
 
   // Uniform in [lo, hi), from the top 53 bits.
   double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+  // Standard normal, by Box–Muller from two uniforms (one value per call).
+  double gaussian() {
+    const double u = 1.0 - uniform(0.0, 1.0);  // (0, 1]: the logarithm stays finite
+    const double v = uniform(0.0, 1.0);
+    return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
+  }
 
   // Uniform in [0, n), without modulo bias worth mentioning for n ≪ 2^64.
   std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }

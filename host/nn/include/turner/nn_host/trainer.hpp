@@ -39,6 +39,21 @@ struct TrainConfig {
   std::size_t feedback_warmup_epochs = 20;
   bool through_feedback = true;  // backpropagate along the fed-back predictions
   double clip_norm = 1.0;      // global gradient norm limit; 0 turns clipping off
+  // Standard deviation (normalised units) of white noise added to the recorded follower
+  // response in the training inputs, fresh every epoch; validation sees none. In closed loop
+  // the model meets follower states a little off the demonstrations; with noisy inputs it
+  // learns to keep to the task from its commands and its own state rather than copy the
+  // trend of the input. 0 turns it off.
+  double input_noise = 0.0;
+  // Standard deviation (normalised units) of one offset per sequence and epoch added to the
+  // position commands (x, y: the two inputs after the follower response). The demonstrations
+  // hold two values of each; smoothed over nearby commands, the model's path between them
+  // comes out as the blend of its neighbours' rather than as one of them. 0 turns it off.
+  double position_noise = 0.0;
+  // Standard deviation (normalised units) of one offset per sequence and epoch on each
+  // follower input: a follower displaced as a whole, whose path no longer tells where the
+  // task goes, so that the commands must. 0 turns it off.
+  double offset_noise = 0.0;
   std::uint64_t seed = 1;
   std::size_t threads = 2;
 };
@@ -89,6 +104,9 @@ class Trainer {
   struct Shard;
   // Mean of the shard losses; the summed gradient in gradient_.
   double batch_gradient(const std::vector<const SequenceData*>& batch, float feedback);
+  // The batch's sequences with input and position noise added, seeded by the epoch and
+  // each sequence's place in the training set, so independent of batching and threads.
+  std::vector<SequenceData> with_input_noise(const std::vector<const SequenceData*>& batch) const;
   std::vector<std::vector<const SequenceData*>> deal(std::vector<const SequenceData*> sequences) const;
 
   const std::vector<SequenceData>& training_;

@@ -43,6 +43,19 @@ struct Protocol {
   TrainingLength fine_tune{6, 3};
   double learning_rate = 3e-3;
   double fine_tune_learning_rate = 1e-3;
+  // Noise on the training inputs (nn_host::TrainConfig, normalised units): white noise on the
+  // follower response, an offset per sequence on it, and an offset per sequence on the
+  // position commands. Without them the model learns to continue the trend of its input: in
+  // closed loop, where the follower is a little off the demonstrations, it stalls in the slow
+  // demonstrations' pauses and misses the scoop, and between the demonstrated positions it
+  // follows the nearest corner's path. One trial per cell of the grid, the original model:
+  // no noise 19.7 %; white 0.1 52.0 %, 0.2 57.1 % (middle column 0 of 66 both); with the
+  // position offset 0.3 58.6 % (3 of 66 in the middle column); with the follower offset 0.15
+  // as well 52.5 % (8 of 66) — the defaults, because a round only learns where a model
+  // already succeeds sometimes.
+  double input_noise = 0.2;
+  double position_noise = 0.3;
+  double offset_noise = 0.15;
   bool float_comparison = true;
   bool ablation = true;
   bool untrained_objects = true;
