@@ -16,24 +16,35 @@ void run_gnuplot(const std::string& script) {
   if (pipe == nullptr) throw std::runtime_error("cannot start gnuplot: install gnuplot-nox (./run does)");
   std::fputs(script.c_str(), pipe);
   const int status = pclose(pipe);
-  if (status != 0) throw std::runtime_error("gnuplot failed (is gnuplot-nox installed?)");
+  if (status != 0) throw std::runtime_error("gnuplot failed: see its message above (is gnuplot-nox installed?)");
+}
+
+// The episode's id as a file name: a trial's id names its stage ("eval-original/upper-T8-30g-2").
+std::string file_stem(const std::string& id) {
+  std::string stem = id;
+  for (char& c : stem) {
+    if (c == '/' || c == '\\' || c == '\'') c = '-';
+  }
+  return stem;
 }
 
 }  // namespace
 
 std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& e, const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
-  const std::filesystem::path data = folder / (e.id + "_traces.dat");
+  const std::string stem = file_stem(e.id);
+  const std::filesystem::path data = folder / (stem + "_traces.dat");
   {
     std::ofstream out(data);
+    if (!out) throw std::runtime_error("cannot write " + data.string());
     for (std::size_t k = 0; k < e.leader.size(); ++k) {
       out << static_cast<double>(k) / e.rate_hz;
       for (const std::size_t i : {0u, 1u, 3u, 4u, 5u, 6u}) out << ' ' << e.leader[k].theta[i] << ' ' << e.follower[k].theta[i];
       out << ' ' << e.follower[k].tau[1] << '\n';
     }
   }
-  const std::filesystem::path joints = folder / (e.id + "_joints.png");
-  const std::filesystem::path torque = folder / (e.id + "_tau2.png");
+  const std::filesystem::path joints = folder / (stem + "_joints.png");
+  const std::filesystem::path torque = folder / (stem + "_tau2.png");
   std::string script = fmt::format(
       "set terminal png size 1200,900\nset output '{}'\nset multiplot layout 3,2 title '{}: leader (solid) and follower "
       "(dashed) joint angles'\nset grid\nset xlabel 't [s]'\nset ylabel 'rad'\n",
@@ -58,11 +69,11 @@ std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& e
   std::filesystem::remove(data);
   std::vector<std::filesystem::path> written = {joints, torque};
   if (!e.start_image.empty()) {
-    written.push_back(folder / (e.id + "_start.png"));
+    written.push_back(folder / (stem + "_start.png"));
     vision::write_png(e.start_image, written.back());
   }
   if (!e.end_image.empty()) {
-    written.push_back(folder / (e.id + "_end.png"));
+    written.push_back(folder / (stem + "_end.png"));
     vision::write_png(e.end_image, written.back());
   }
   return written;

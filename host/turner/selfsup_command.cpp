@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@ struct Options {
   std::string demos;
   std::uint64_t seed = 1;
   std::optional<double> input_noise, position_noise, offset_noise;
+  std::optional<std::size_t> fine_tune_epochs;
   bool report_only = false;
 };
 
@@ -50,6 +52,7 @@ void run(const Options& o) {
   if (o.input_noise) s.protocol.input_noise = *o.input_noise;
   if (o.position_noise) s.protocol.position_noise = *o.position_noise;
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
+  if (o.fine_tune_epochs) s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
   s.threads = o.threads;
   s.shard = parse_shard(o.shard);
   s.demos = o.demos;
@@ -175,6 +178,9 @@ void add_selfsup_commands(CLI::App& app) {
   cmd->add_option("--offset-noise", o->offset_noise,
                   "training: an offset per sequence on the follower inputs (default: the preset's; 0: none)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fine-tune-epochs", o->fine_tune_epochs,
+                  "epochs of each fine-tuning (default: the preset's; patience half of it)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--report-only", o->report_only, "only rewrite the report from what the run folder holds");
   cmd->callback([o] { run(*o); });
 
