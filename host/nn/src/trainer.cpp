@@ -73,7 +73,7 @@ double Trainer::feedback_in_epoch(std::size_t epoch) const {
   return state_.config.feedback * ramp;
 }
 
-std::vector<SequenceData> Trainer::with_input_noise(const std::vector<const SequenceData*>& batch) const {
+std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const SequenceData*>& batch) const {
   std::vector<SequenceData> noisy;
   noisy.reserve(batch.size());
   const auto sigma = static_cast<float>(state_.config.input_noise);
@@ -107,7 +107,7 @@ double Trainer::batch_gradient(const std::vector<const SequenceData*>& batch_in,
   std::vector<SequenceData> noisy;
   std::vector<const SequenceData*> batch = batch_in;
   if (state_.config.input_noise > 0.0 || state_.config.position_noise > 0.0 || state_.config.offset_noise > 0.0) {
-    noisy = with_input_noise(batch_in);
+    noisy = with_training_noise(batch_in);
     for (std::size_t i = 0; i < noisy.size(); ++i) batch[i] = &noisy[i];
   }
   const auto dealt = deal(batch);
