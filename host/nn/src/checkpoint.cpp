@@ -10,7 +10,8 @@ namespace turner::nn_host {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x434E5254u;  // "TRNC"
-// Version 2 added the input and position noise; a version 1 checkpoint was trained without it.
+// Version 2 added the training noise (input, position, offset); a version 1 checkpoint was
+// trained without it.
 constexpr std::uint32_t kVersion = 2;
 
 void put_shape(ByteWriter& w, const NetShape& s) {

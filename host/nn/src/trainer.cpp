@@ -74,28 +74,28 @@ double Trainer::feedback_in_epoch(std::size_t epoch) const {
 }
 
 std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const SequenceData*>& batch) const {
+  const TrainConfig& c = state_.config;
+  const auto follower = static_cast<Eigen::Index>(state_.shape.fed_back);
   std::vector<SequenceData> noisy;
   noisy.reserve(batch.size());
-  const auto sigma = static_cast<float>(state_.config.input_noise);
   for (const SequenceData* s : batch) {
     const auto index = static_cast<std::uint64_t>(s - training_.data());
-    SplitMix64 rng(state_.config.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^
-                   (0x9E3779B97F4A7C15ull * (index + 1)));
+    SplitMix64 rng(c.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^ (0x9E3779B97F4A7C15ull * (index + 1)));
     SequenceData n = *s;
-    const auto fed_back = static_cast<Eigen::Index>(state_.shape.fed_back);
-    const Eigen::Index positions =
-        state_.config.position_noise > 0.0 ? std::min<Eigen::Index>(n.inputs.rows(), fed_back + 2) : fed_back;
-    for (Eigen::Index i = fed_back; i < positions; ++i) {
-      n.inputs.row(i).array() += static_cast<float>(state_.config.position_noise * rng.gaussian());
-    }
-    if (state_.config.offset_noise > 0.0) {
-      for (Eigen::Index i = 0; i < fed_back; ++i) {
-        n.inputs.row(i).array() += static_cast<float>(state_.config.offset_noise * rng.gaussian());
+    // Drawn in this order: the offsets of x and y, one offset per follower input, then the
+    // white noise step by step.
+    if (c.position_noise > 0.0) {
+      for (Eigen::Index i = follower; i < std::min<Eigen::Index>(n.inputs.rows(), follower + 2); ++i) {
+        n.inputs.row(i).array() += static_cast<float>(c.position_noise * rng.gaussian());
       }
     }
-    if (sigma > 0.0f) {
+    if (c.offset_noise > 0.0) {
+      for (Eigen::Index i = 0; i < follower; ++i) n.inputs.row(i).array() += static_cast<float>(c.offset_noise * rng.gaussian());
+    }
+    if (c.input_noise > 0.0) {
+      const auto sigma = static_cast<float>(c.input_noise);
       for (Eigen::Index t = 0; t < n.inputs.cols(); ++t) {
-        for (Eigen::Index i = 0; i < fed_back; ++i) n.inputs(i, t) += sigma * static_cast<float>(rng.gaussian());
+        for (Eigen::Index i = 0; i < follower; ++i) n.inputs(i, t) += sigma * static_cast<float>(rng.gaussian());
       }
     }
     noisy.push_back(std::move(n));
@@ -103,11 +103,12 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
   return noisy;
 }
 
-double Trainer::batch_gradient(const std::vector<const SequenceData*>& batch_in, float feedback) {
+double Trainer::batch_gradient(const std::vector<const SequenceData*>& clean, float feedback) {
+  const TrainConfig& c = state_.config;
   std::vector<SequenceData> noisy;
-  std::vector<const SequenceData*> batch = batch_in;
-  if (state_.config.input_noise > 0.0 || state_.config.position_noise > 0.0 || state_.config.offset_noise > 0.0) {
-    noisy = with_training_noise(batch_in);
+  std::vector<const SequenceData*> batch = clean;
+  if (c.input_noise > 0.0 || c.position_noise > 0.0 || c.offset_noise > 0.0) {
+    noisy = with_training_noise(clean);
     for (std::size_t i = 0; i < noisy.size(); ++i) batch[i] = &noisy[i];
   }
   const auto dealt = deal(batch);

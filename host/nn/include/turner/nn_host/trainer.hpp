@@ -104,7 +104,7 @@ class Trainer {
   struct Shard;
   // Mean of the shard losses; the summed gradient in gradient_.
   double batch_gradient(const std::vector<const SequenceData*>& batch, float feedback);
-  // The batch's sequences with input and position noise added, seeded by the epoch and
+  // The batch's sequences with the training noise added, seeded by the epoch and
   // each sequence's place in the training set, so independent of batching and threads.
   std::vector<SequenceData> with_training_noise(const std::vector<const SequenceData*>& batch) const;
   std::vector<std::vector<const SequenceData*>> deal(std::vector<const SequenceData*> sequences) const;
