@@ -27,6 +27,39 @@ inline MinMax ranges() {
   return m;
 }
 
+// Ranges that hold a model near a pose: θ of θ1, θ2, θ4…θ8 within ±theta_spread of it, θ̇
+// within ±velocity, τ_res within ±torque (s2sm_io.hpp's order), the commands (x, y, T) in
+// [command_min, command_max]; each output over its response value's input range.
+struct PoseRanges {
+  std::array<float, 7> theta;
+  float theta_spread;
+  float velocity;
+  float torque;
+  std::array<float, 3> command_min;
+  std::array<float, 3> command_max;
+};
+
+inline MinMax ranges_around(const PoseRanges& r) {
+  MinMax m;
+  for (std::size_t j = 0; j < 7; ++j) {
+    m.input_min[j] = r.theta[j] - r.theta_spread;
+    m.input_max[j] = r.theta[j] + r.theta_spread;
+    m.input_min[7 + j] = -r.velocity;
+    m.input_max[7 + j] = r.velocity;
+    m.input_min[14 + j] = -r.torque;
+    m.input_max[14 + j] = r.torque;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    m.input_min[nn::kResponseValues + i] = r.command_min[i];
+    m.input_max[nn::kResponseValues + i] = r.command_max[i];
+  }
+  for (std::size_t i = 0; i < nn::kOutputs; ++i) {
+    m.output_min[i] = m.input_min[i % nn::kResponseValues];
+    m.output_max[i] = m.input_max[i % nn::kResponseValues];
+  }
+  return m;
+}
+
 inline std::vector<Sequence> random_walks(std::size_t count, std::size_t steps, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> step(-0.05f, 0.05f);

@@ -18,26 +18,7 @@ namespace turner::testing {
 inline constexpr std::array<float, 7> kSilHome = {0.0f, 0.594f, -2.507f, 0.0f, -1.244f, 0.0f, 0.301f};
 
 inline nn_host::MinMax ranges_around(const std::array<float, 7>& theta, float spread) {
-  nn_host::MinMax m;
-  for (std::size_t j = 0; j < 7; ++j) {
-    m.input_min[j] = theta[j] - spread;
-    m.input_max[j] = theta[j] + spread;
-    m.input_min[7 + j] = -0.2f;
-    m.input_max[7 + j] = 0.2f;
-    m.input_min[14 + j] = -1.0f;
-    m.input_max[14 + j] = 1.0f;
-  }
-  m.input_min[21] = 0.4f;
-  m.input_max[21] = 0.6f;
-  m.input_min[22] = -0.1f;
-  m.input_max[22] = 0.1f;
-  m.input_min[23] = 3.0f;
-  m.input_max[23] = 13.0f;
-  for (std::size_t i = 0; i < nn::kOutputs; ++i) {
-    m.output_min[i] = m.input_min[i % nn::kResponseValues];
-    m.output_max[i] = m.input_max[i % nn::kResponseValues];
-  }
-  return m;
+  return nn_host::test_models::ranges_around({theta, spread, 0.2f, 1.0f, {0.4f, -0.1f, 3.0f}, {0.6f, 0.1f, 13.0f}});
 }
 
 // A 2 × 16 int8 model over those ranges, calibrated on their midpoints.

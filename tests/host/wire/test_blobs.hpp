@@ -16,26 +16,9 @@
 namespace turner::testing {
 
 inline nn_host::MinMax device_ranges() {
-  nn_host::MinMax m;
-  // θ of θ1, θ2, θ4…θ8, then θ̇, then τ_res (s2sm_io.hpp), then x, y, T.
-  const std::array<float, 7> theta_start = {0.0f, 0.3f, -1.2f, 0.0f, 0.4f, 0.0f, 0.3f};
-  for (std::size_t j = 0; j < 7; ++j) {
-    m.input_min[j] = theta_start[j] - 0.05f;
-    m.input_max[j] = theta_start[j] + 0.05f;
-    m.input_min[7 + j] = -0.2f;
-    m.input_max[7 + j] = 0.2f;
-    m.input_min[14 + j] = -0.5f;
-    m.input_max[14 + j] = 0.5f;
-  }
-  m.input_min[21] = m.input_min[22] = -0.5f;
-  m.input_max[21] = m.input_max[22] = 0.5f;
-  m.input_min[23] = 0.0f;
-  m.input_max[23] = 20.0f;
-  for (std::size_t i = 0; i < nn::kOutputs; ++i) {
-    m.output_min[i] = m.input_min[i % nn::kResponseValues];
-    m.output_max[i] = m.input_max[i % nn::kResponseValues];
-  }
-  return m;
+  // Around the test arms' start pose.
+  return nn_host::test_models::ranges_around(
+      {{0.0f, 0.3f, -1.2f, 0.0f, 0.4f, 0.0f, 0.3f}, 0.05f, 0.2f, 0.5f, {-0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 20.0f}});
 }
 
 inline std::vector<nn_host::Sequence> device_walks(std::uint32_t seed) {
