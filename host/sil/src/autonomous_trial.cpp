@@ -180,17 +180,15 @@ class Device final : public AutonomousDevice::Parts {
     truth.object_on_tray = world.object_rests_on_tray();
     e.truth = truth;
     const ObjectPose end = world.object_pose();
-    const bool over_plate = std::abs(end.x_m - HotPlate::kCenterX_m) < HotPlate::kHalfX_m &&
-                            std::abs(end.y_m - HotPlate::kCenterY_m) < HotPlate::kHalfY_m;
-    const bool over_tray = std::abs(end.x_m - Tray::kCenterX_m) < Tray::kHalfX_m &&
-                           std::abs(end.y_m - Tray::kCenterY_m) < Tray::kHalfY_m;
+    const bool ended_over_plate = over_plate(end.x_m, end.y_m);
+    const bool ended_over_tray = over_tray(end.x_m, end.y_m);
     // On the tray even where it still lies partly on the blade (the arm is held where the run
     // ended): what the tray camera and a person judging the trial see.
     if (world.unstable()) {
       out.object_end = "unstable";
-    } else if (truth.object_on_tray || (over_tray && end.z_m < Tray::kSurfaceZ_m + kOnTrayHeight_m)) {
+    } else if (truth.object_on_tray || (ended_over_tray && end.z_m < Tray::kSurfaceZ_m + kOnTrayHeight_m)) {
       out.object_end = "tray";
-    } else if (over_plate && end.z_m < HotPlate::kSurfaceZ_m + 0.03) {
+    } else if (ended_over_plate && end.z_m < HotPlate::kSurfaceZ_m + 0.03) {
       out.object_end = "plate";
     } else if (end.z_m > std::min(HotPlate::kSurfaceZ_m, Tray::kSurfaceZ_m) + 0.03) {
       out.object_end = "turner";

@@ -51,6 +51,15 @@ bool on_plate(PlanarPosition p, double radius_m, double margin_m) {
          std::abs(p.y_m - HotPlate::kCenterY_m) <= HotPlate::kHalfY_m - radius_m - margin_m;
 }
 
+bool over_plate(double x_m, double y_m) {
+  return std::abs(x_m - HotPlate::kCenterX_m) < HotPlate::kHalfX_m && std::abs(y_m - HotPlate::kCenterY_m) < HotPlate::kHalfY_m;
+}
+
+bool over_tray(double x_m, double y_m, double margin_m) {
+  return std::abs(x_m - Tray::kCenterX_m) < Tray::kHalfX_m + margin_m &&
+         std::abs(y_m - Tray::kCenterY_m) < Tray::kHalfY_m + margin_m;
+}
+
 ObjectSpec object_spec(ObjectKind kind, double mass_kg) {
   if (!(mass_kg > 0.0 && mass_kg <= 0.5)) {
     throw std::invalid_argument("object mass must be in (0, 500] g, got " + std::to_string(mass_kg * 1000.0) + " g");

@@ -164,8 +164,7 @@ bool World::object_rests_on_tray() const {
   const double* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[object_body_]];
   const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   const ObjectPose p = object_pose();
-  const bool in_tray = std::abs(p.x_m - Tray::kCenterX_m) < Tray::kHalfX_m &&
-                       std::abs(p.y_m - Tray::kCenterY_m) < Tray::kHalfY_m && p.z_m < Tray::kSurfaceZ_m + kInTrayHeight_m;
+  const bool in_tray = over_tray(p.x_m, p.y_m) && p.z_m < Tray::kSurfaceZ_m + kInTrayHeight_m;
   // The object's own z axis (its face normal) against the vertical, either way up: a
   // pancake flipped over by a fast put lies on the tray as well.
   const double normal_z = 1.0 - 2.0 * (p.qx * p.qx + p.qy * p.qy);

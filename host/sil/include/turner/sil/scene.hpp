@@ -58,6 +58,9 @@ std::optional<GridPosition> parse_position(std::string_view name);
 
 // Whether a disc of the given radius centred at p lies on the plate, clear of the rim by margin.
 bool on_plate(PlanarPosition p, double radius_m, double margin_m = 0.005);
+// Whether a point lies over the hot plate, and over the tray's floor widened by margin.
+bool over_plate(double x_m, double y_m);
+bool over_tray(double x_m, double y_m, double margin_m = 0.0);
 
 enum class ObjectKind : int { pancake, fried_egg, hamburger_steak };
 
