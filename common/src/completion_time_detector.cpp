@@ -29,18 +29,41 @@ std::optional<float> CompletionTimeDetector::update(float time_s, float theta1_r
   if (pressing <= parameters_.threshold_Nm) return std::nullopt;
 
   crossing_time_ = time_s;
-  // The put's rise starts from the bottom of the basin it climbs out of: walking back from the
-  // crossing, the lowest point before the torque rises again by more than the noise margin.
-  std::size_t at = (next_ + kHistory - 1) % kHistory;
-  std::size_t lowest = at;
-  for (std::size_t walked = 1; walked < count_; ++walked) {
-    at = (at + kHistory - 1) % kHistory;
-    if (pressing_[at] > pressing_[lowest] + parameters_.basin_margin_Nm) break;
-    if (pressing_[at] < pressing_[lowest]) lowest = at;
-  }
-  at = lowest;
-  completion_time_ = times_[at];
+  completion_time_ = onset();
   return completion_time_;
+}
+
+float CompletionTimeDetector::slope_at(std::size_t j) const {
+  const auto half = static_cast<std::size_t>(parameters_.slope_half_window);
+  const std::size_t first = j > half ? j - half : 0;
+  const std::size_t last = j + half < count_ ? j + half : count_ - 1;
+  const float n = static_cast<float>(last - first + 1);
+  float mean_t = 0.0f, mean_p = 0.0f;
+  for (std::size_t k = first; k <= last; ++k) {
+    mean_t += times_[index(k)];
+    mean_p += pressing_[index(k)];
+  }
+  mean_t /= n;
+  mean_p /= n;
+  float covariance = 0.0f, variance = 0.0f;
+  for (std::size_t k = first; k <= last; ++k) {
+    const float dt = times_[index(k)] - mean_t;
+    covariance += dt * (pressing_[index(k)] - mean_p);
+    variance += dt * dt;
+  }
+  return variance > 0.0f ? covariance / variance : 0.0f;
+}
+
+float CompletionTimeDetector::onset() const {
+  std::size_t lowest = 0;
+  for (std::size_t j = 1; j < count_; ++j) {
+    if (pressing_[index(j)] < pressing_[index(lowest)]) lowest = j;
+  }
+  for (std::size_t j = lowest; j < count_; ++j) {
+    if (slope_at(j) > parameters_.rise_rate_Nm_s) return times_[index(j)];
+  }
+  // A press too gentle to tell from the drift: the rise began at its lowest point.
+  return times_[index(lowest)];
 }
 
 }  // namespace turner::task

@@ -118,7 +118,14 @@ void survey(const SurveyCommandOptions& o) {
       cell.first++;
       successes++;
       if (t.completion_time_s >= 0.0 && t.tray_contact_s >= 0.0) {
-        const double e = std::abs(t.completion_time_s - t.tray_contact_s);
+        const double signed_error = t.completion_time_s - t.tray_contact_s;
+        const double e = std::abs(signed_error);
+        // Item of the world's fidelity: each success's t_f within 20 ms of the true contact.
+        if (e > 0.020) {
+          fmt::print("  t_f {:+.0f} ms from the first tray contact: {} T={:g} s {:.0f} g trial {} (t_f {:.3f} s, contact {:.3f} s)\n",
+                     1000.0 * signed_error, sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
+                     t.completion_time_s, t.tray_contact_s);
+        }
         worst_time_error = std::max(worst_time_error, e);
         sum_time_error += e;
         timed++;

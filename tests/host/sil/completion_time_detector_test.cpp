@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -10,34 +11,75 @@ namespace {
 using turner::task::CompletionTimeDetector;
 using turner::task::CompletionTimeParameters;
 
-// A put as the observer sees it: resting torque, the impact's dip at `contact`, then a press
-// rising through the threshold (the observer's first-order lag included).
-float put_signal(float t, float contact) {
-  if (t < contact) return 0.02f * std::sin(40.0f * t);  // encoder noise at rest
-  const float x = t - contact;
-  const float dip = -0.3f * x / 0.03f * std::exp(1.0f - x / 0.03f);
-  const float press = 6.0f * (x - 0.067f * (1.0f - std::exp(-x / 0.067f)));
-  return dip + press;
+constexpr float kLag_s = 0.067f;  // the observer's 1/g for θ2
+
+// The observer's first-order lag applied to a contact torque that steps by `step` and then
+// ramps at `rate` from x = 0 (x: time since the contact).
+float lagged_press(float x, float step, float rate) {
+  if (x <= 0.0f) return 0.0f;
+  const float decay = std::exp(-x / kLag_s);
+  return step * (1.0f - decay) + rate * (x - kLag_s * (1.0f - decay));
 }
 
-TEST(CompletionTimeDetector, ReportsTheOnsetOfTheRiseNotTheCrossing) {
+// Quantisation noise of the encoders, as a ripple of ±0.02 N·m.
+float noise(float t) { return 0.02f * std::sin(400.0f * t); }
+
+// A slow put as the demonstrations show it: the arm's own drift forms a flat basin, rising
+// gently (0.8 N·m/s) in the 60 ms before the contact; at the contact the press turns the
+// torque up steeply and it crosses the threshold about 0.3 s later.
+float slow_put(float t, float contact) {
+  const float drift = -0.15f + 0.8f * std::max(0.0f, t - (contact - 0.06f));
+  return drift + lagged_press(t - contact, 0.3f, 4.5f) + noise(t);
+}
+
+// A fast put: the torque falls into the impact, the impact throws it up, it ripples back by
+// about 0.25 N·m as the hand catches up, and only then climbs through the threshold.
+float fast_put(float t, float contact) {
+  const float x = t - contact;
+  const float falling = x < 0.0f ? -0.6f + std::min(1.0f, 4.0f * -x) : -0.6f;
+  const float ripple = -0.45f * std::exp(-(x - 0.17f) * (x - 0.17f) / (2.0f * 0.03f * 0.03f));
+  return falling + lagged_press(x, 1.3f, 0.0f) + (x > 0.17f ? 6.0f * (x - 0.17f) : 0.0f) + ripple + noise(t);
+}
+
+template <typename Signal>
+std::optional<float> run(CompletionTimeDetector& d, Signal signal, float press_sign = 1.0f) {
+  std::optional<float> found;
+  for (int k = 0; k < 2500; ++k) {
+    const float t = 0.002f * static_cast<float>(k);
+    if (const auto r = d.update(t, -0.8f, press_sign * signal(t))) found = r;
+  }
+  return found;
+}
+
+TEST(CompletionTimeDetector, SlowPutReportsTheContactNotTheBasinOrTheCrossing) {
   CompletionTimeParameters p;
   p.press_sign = 1.0f;
-  p.put_theta1_rad = -0.45f;
   CompletionTimeDetector d(p);
-  std::optional<float> found;
-  for (int k = 0; k < 2000; ++k) {
-    const float t = 0.002f * static_cast<float>(k);
-    if (const auto r = d.update(t, -0.8f, put_signal(t, 2.0f))) found = r;
-  }
+  const auto found = run(d, [](float t) { return slow_put(t, 3.0f); });
   ASSERT_TRUE(found.has_value());
   ASSERT_TRUE(d.crossing_time().has_value());
-  EXPECT_GT(*d.crossing_time(), 2.1f);         // the crossing itself lags the contact
-  EXPECT_NEAR(*found, 2.0f + 0.03f, 0.012f);   // the onset is the dip's bottom, 30 ms after contact
+  EXPECT_GT(*d.crossing_time(), 3.2f);        // the crossing itself lags the contact
+  EXPECT_NEAR(*found, 3.0f + 0.004f, 0.010f);  // neither the basin's start, 60 ms before
+}
+
+TEST(CompletionTimeDetector, FastPutLooksPastTheRippleOfThePress) {
+  CompletionTimeDetector d(CompletionTimeParameters{.press_sign = 1.0f});
+  const auto found = run(d, [](float t) { return fast_put(t, 2.0f); });
+  ASSERT_TRUE(found.has_value());
+  EXPECT_GT(*d.crossing_time(), 2.25f);
+  EXPECT_NEAR(*found, 2.0f, 0.010f);  // not the ripple's bottom, 170 ms later
+}
+
+TEST(CompletionTimeDetector, GentlePressStartsAtItsLowestPoint) {
+  CompletionTimeDetector d(CompletionTimeParameters{.press_sign = 1.0f});
+  // Sinking slowly, then pressed at 2.8 N·m/s, never steeper than the drift threshold.
+  const auto found = run(d, [](float t) { return t < 4.0f ? -0.2f * (t - 4.0f) : 2.8f * (t - 4.0f); });
+  ASSERT_TRUE(found.has_value());
+  EXPECT_NEAR(*found, 4.0f, 0.003f);
 }
 
 TEST(CompletionTimeDetector, IgnoresTorqueOutsideThePuttingPhase) {
-  CompletionTimeDetector d(CompletionTimeParameters{1.2f, 1.0f, -0.45f, 0.15f});
+  CompletionTimeDetector d(CompletionTimeParameters{.press_sign = 1.0f});
   // A big torque while sliding on the plate (θ1 near 0) is not the put.
   for (int k = 0; k < 500; ++k) EXPECT_FALSE(d.update(0.002f * static_cast<float>(k), -0.1f, 3.0f).has_value());
   EXPECT_FALSE(d.completion_time().has_value());
@@ -47,19 +89,12 @@ TEST(CompletionTimeDetector, PressSignFollowsTheJointConvention) {
   CompletionTimeParameters p;
   p.press_sign = -1.0f;
   CompletionTimeDetector d(p);
-  std::optional<float> found;
-  for (int k = 0; k < 2000; ++k) {
-    const float t = 0.002f * static_cast<float>(k);
-    // Positive torque is lifting, not pressing, for this convention: never a put.
-    EXPECT_FALSE(d.update(t, -0.8f, put_signal(t, 1.0f)).has_value());
-  }
+  // Positive torque is lifting, not pressing, for this convention: never a put.
+  EXPECT_FALSE(run(d, [](float t) { return slow_put(t, 1.0f); }).has_value());
   d.reset();
-  for (int k = 0; k < 2000; ++k) {
-    const float t = 0.002f * static_cast<float>(k);
-    if (const auto r = d.update(t, -0.8f, -put_signal(t, 1.0f))) found = r;
-  }
+  const auto found = run(d, [](float t) { return slow_put(t, 1.0f); }, -1.0f);
   ASSERT_TRUE(found.has_value());
-  EXPECT_NEAR(*found, 1.03f, 0.012f);
+  EXPECT_NEAR(*found, 1.004f, 0.010f);
 }
 
 TEST(CompletionTimeDetector, ReportsOnlyOnce) {

@@ -4,12 +4,18 @@
 // (the putting phase, told apart from the sliding phase by an angle threshold on θ1).
 //
 // The reaction torque comes through the disturbance observer, a first-order lag of 1/g
-// (67 ms for θ2's 15 rad/s): the threshold crossing itself trails the contact by tens of
-// milliseconds depending on how hard the operator presses. The detector therefore reports
-// the onset of the rise that crossed the threshold: walking back from the crossing, the
-// lowest point of the torque before it rises again by more than a noise margin, where the
-// turner's impact on the tray turned it around. The crossing only identifies which rise is
-// the put.
+// (67 ms for θ2's 15 rad/s), and the operator's press builds up over a few tenths of a
+// second: the threshold crossing itself trails the contact by 0.3–0.4 s. The crossing only
+// identifies which rise is the put; the detector reports where that rise began. Before the
+// contact the torque drifts with the arm's own motion, slowly (it slows down as the turner
+// nears the tray, so the drift flattens into a basin); the contact turns the torque up
+// steeply, into the press. So: within the history before the crossing, from the lowest
+// point of the torque (the basin's floor, or the impact's dip when the turner comes down
+// fast), the first moment at which the torque climbs faster than any drift of the arm's
+// own — its local slope, fitted over a few samples against the encoders' quantisation noise.
+// Taking the lowest point itself would report the start of a flat basin, tens of
+// milliseconds before the contact; walking back from the crossing would stop at a ripple of
+// the press after a fast impact.
 //
 // Streaming and allocation-free, so that the firmware can run it on the device as well.
 #pragma once
@@ -27,9 +33,13 @@ struct CompletionTimeParameters {
   float press_sign = 1.0f;
   // The arm is over the tray when θ1 is beyond this angle, on the side given by its sign.
   float put_theta1_rad = -0.45f;
-  // Larger than the observer's noise from the encoders' quantisation, smaller than the dip
-  // the impact makes [N·m].
-  float basin_margin_Nm = 0.15f;
+  // Faster than the torque drifts with the arm's own motion before the contact (up to about
+  // 2 N·m/s as the turner comes down), slower than the operator's press after it (4 N·m/s
+  // and more) [N·m/s].
+  float rise_rate_Nm_s = 3.0f;
+  // Samples either side of the one whose slope is fitted: 17 samples, 34 ms at 500 Hz,
+  // average the encoders' quantisation steps out of the slope.
+  int slope_half_window = 8;
 };
 
 class CompletionTimeDetector {
@@ -44,9 +54,16 @@ class CompletionTimeDetector {
   void reset();
 
  private:
-  static constexpr std::size_t kHistory = 200;  // 0.4 s at 500 Hz: longer than the put's rise
+  // 0.5 s at 500 Hz: longer than the put's rise from the contact to the threshold (at most
+  // 0.42 s in the demonstrations), shorter than the swing onto the tray before it.
+  static constexpr std::size_t kHistory = 250;
 
   [[nodiscard]] bool over_tray(float theta1_rad) const;
+  // The j-th sample of the history, oldest first.
+  [[nodiscard]] std::size_t index(std::size_t j) const { return (next_ + kHistory - count_ + j) % kHistory; }
+  // Least-squares slope of the pressing torque around the j-th sample [N·m/s].
+  [[nodiscard]] float slope_at(std::size_t j) const;
+  [[nodiscard]] float onset() const;
 
   CompletionTimeParameters parameters_;
   std::array<float, kHistory> times_{};
