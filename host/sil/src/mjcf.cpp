@@ -184,10 +184,13 @@ std::string object_geoms(const ObjectSpec& o) {
 
 std::string world_mjcf(const ObjectSpec& object) {
   const double rim = HotPlate::kRimHeight_m;
+  // Elliptic friction cones: a pyramid holds only μ/√2 along its diagonals, and the put tilts
+  // the turner diagonally across the world's axes (toward the tray), where a pancake slid
+  // down a blade tilted well within its friction angle.
   return fmt::format(
       R"(<mujoco model="turner_sil">
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="0.002" gravity="0 0 -9.81" impratio="10" cone="pyramidal">
+  <option timestep="0.002" gravity="0 0 -9.81" impratio="10" cone="elliptic">
     <flag multiccd="enable"/>
   </option>
   <visual>

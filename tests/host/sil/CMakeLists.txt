@@ -1,5 +1,6 @@
 add_executable(turner-tests-sil
   completion_time_detector_test.cpp
+  friction_test.cpp
   dataset_test.cpp
   sil_trial_test.cpp
   vision_test.cpp

@@ -91,11 +91,11 @@ TEST(SilDemonstration, SucceedsAndItsMeasurementsAgreeWithTheSimulation) {
   EXPECT_NEAR(e.command.x_m, e.truth->x_m, 2e-3);
   EXPECT_NEAR(e.command.y_m, e.truth->y_m, 2e-3);
   // t_f is found, near the commanded T (the operator's own error is a few tenths of a second)
-  // and near the moment the object meets the tray.
+  // and within 20 ms of the moment the object meets the tray.
   ASSERT_GT(e.measured_completion_time_s, 0.0);
   EXPECT_NEAR(e.measured_completion_time_s, 8.0, 1.0);
   ASSERT_GT(e.truth->object_tray_contact_s, 0.0);
-  EXPECT_NEAR(e.measured_completion_time_s, e.truth->object_tray_contact_s, 0.25);
+  EXPECT_NEAR(e.measured_completion_time_s, e.truth->object_tray_contact_s, 0.020);
   EXPECT_EQ(e.leader.size(), e.follower.size());
   EXPECT_GT(static_cast<double>(e.leader.size()) / e.rate_hz, 9.0);
   EXPECT_EQ(e.start_image.width, 640);
