@@ -126,13 +126,14 @@ bool SilSession::judge_success(const Cameras::Rgbd& tray) const {
   // Colour says "pancake"; depth says where: only pixels whose surface lies over the tray's
   // inner area, at most kOnTrayHeight_m above its floor, count. An object still on the turner,
   // hanging over the tray's rim, on the table beside it or on the plate's edge in view is
-  // not put. And most of the object must be over the tray rather than lying on something
-  // else, and it must lie flat (its surface, fitted to the depth points, within kMaxTilt of
-  // level): one propped between the tray and the hot plate's rim is not put; one leaning on
-  // the tray's low lip (at most 8° for a pancake), or overhanging its edge, is.
+  // not put. And most of what the camera sees of the object must lie low over the tray, not
+  // on something else nor above the gap beside it, and it must lie flat (its surface, fitted
+  // to the depth points, within kMaxTilt of level): one propped between the tray and the hot
+  // plate's rim is not put; one leaning on the tray's low lip (at most 8° for a pancake), or
+  // overhanging its edge a little, is.
   constexpr double kLipMargin_m = 0.005;
   const std::vector<Cameras::Point> at = cameras_->points(*world_, CameraView::tray, tray.depth_m);
-  vision::Image on_tray = tray.image, over_tray_pixels = tray.image, elsewhere = tray.image;
+  vision::Image on_tray = tray.image, over_tray_pixels = tray.image;
   const vision::Image colour = vision::mask_image(tray.image, vision::HsvRange{});
   PlaneFit plane;
   for (std::size_t i = 0; i < at.size(); ++i) {
@@ -145,13 +146,12 @@ bool SilSession::judge_success(const Cameras::Rgbd& tray) const {
     const bool low_over_tray = over && height < kOnTrayHeight_m + Tray::kLipHeight_m;
     if (!inside || height < -0.005 || height > kOnTrayHeight_m) std::fill_n(&on_tray.rgb[3 * i], 3, std::uint8_t{0});
     if (!low_over_tray) std::fill_n(&over_tray_pixels.rgb[3 * i], 3, std::uint8_t{0});
-    if (!lying_elsewhere) std::fill_n(&elsewhere.rgb[3 * i], 3, std::uint8_t{0});
     if (colour.rgb[3 * i] != 0 && (low_over_tray || lying_elsewhere || below < kOnTrayHeight_m)) plane.add(at[i].x, at[i].y, at[i].z);
   }
   const int in_tray = vision::binarise(on_tray, vision::HsvRange{}, tray_region_).count;
   const int on = vision::binarise(over_tray_pixels, vision::HsvRange{}).count;
-  const int off = vision::binarise(elsewhere, vision::HsvRange{}).count;
-  return in_tray >= kSuccessPixels && static_cast<double>(on) >= kOnTrayShare * static_cast<double>(on + off) &&
+  const int seen = vision::binarise(tray.image, vision::HsvRange{}).count;
+  return in_tray >= kSuccessPixels && static_cast<double>(on) >= kOnTrayShare * static_cast<double>(seen) &&
          plane.tilt_rad() <= kMaxTilt_rad;
 }
 

@@ -10,7 +10,11 @@
 #include "turner/sil/demonstration.hpp"
 #include "turner/sil/demonstration_set.hpp"
 #include "turner/sil/task_plan.hpp"
+#include "turner/sil/operator.hpp"
+#include "turner/sil/scene.hpp"
 #include "turner/sil/world.hpp"
+
+#include <mujoco/mujoco.h>
 
 namespace {
 
@@ -126,6 +130,42 @@ TEST(SilDemonstration, AnOperatorWhoNeverMovesFailsAndNoCompletionTimeIsFound) {
   EXPECT_FALSE(e.truth->object_on_tray);
   EXPECT_LT(e.truth->object_tray_contact_s, 0.0);
   EXPECT_LT(e.measured_completion_time_s, 0.0);
+}
+
+// The object left where a fast put can leave it: its pose set, then let settle with the arms
+// held out of the tray camera's view.
+bool settle_and_judge(SilSession& session, double x, double y, double z, double tilt_about_x_rad, bool& resting) {
+  World& world = session.world();
+  const turner::PerJoint<double> away{0.0, -0.2, 0.0, -2.1, 0.0, -0.7, 0.0, kGripperClosed_rad};
+  world.reset(away, away, grid_position(GridPosition::center), 0.0);
+  mjModel* m = world.model();
+  mjData* d = world.data();
+  double* q = d->qpos + m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "object")];
+  q[0] = x, q[1] = y, q[2] = z;
+  q[3] = std::cos(tilt_about_x_rad / 2), q[4] = std::sin(tilt_about_x_rad / 2), q[5] = 0.0, q[6] = 0.0;
+  auto hold = [&](ArmSide side) {
+    turner::PerJoint<double> tau{};
+    const auto a = world.angles(side);
+    const auto v = world.velocities(side);
+    for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = 30.0 * (away[i] - a[i]) - 1.0 * v[i];
+    return tau;
+  };
+  for (int k = 0; k < 1000; ++k) world.step(hold(ArmSide::leader), hold(ArmSide::follower), turner::PerJoint<double>{});
+  resting = world.object_rests_on_tray();
+  turner::vision::Image image;
+  return session.judge_tray(image);
+}
+
+TEST(SilJudge, APancakeProppedBetweenTheTrayAndThePlatesRimIsNotPutOneInTheTrayIs) {
+  SilSession session(object_spec(ObjectKind::pancake, 0.030));
+  bool resting = false;
+  // Lying in the tray, well inside its lip.
+  EXPECT_TRUE(settle_and_judge(session, Tray::kCenterX_m, Tray::kCenterY_m, Tray::kSurfaceZ_m + 0.01, 0.0, resting));
+  EXPECT_TRUE(resting);
+  // Its near edge on the tray's floor, its far edge up on the hot plate's rim across the gap
+  // (where fast puts leave it): most of it is over the tray, tilted 14°, but not put.
+  EXPECT_FALSE(settle_and_judge(session, 0.44, -0.19, 0.085, -0.24, resting));
+  EXPECT_FALSE(resting);
 }
 
 }  // namespace

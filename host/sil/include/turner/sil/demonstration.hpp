@@ -44,8 +44,10 @@ OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng);
 inline constexpr int kSuccessPixels = 500;
 // What lies on the tray: the thickest object (the hamburger steak, 2 cm) with a margin.
 inline constexpr double kOnTrayHeight_m = 0.03;
-// The share of the object's pixels that must be over the tray rather than lying on the hot
-// plate or the table: an object half on the tray, half on the plate's rim, is not put.
+// The share of the object's pixels in the tray camera's view that must lie low over the
+// tray: an object half on the tray, half on the plate's rim or above the gap between them,
+// is not put (at most 49 % of it over the tray, in the operator's survey); one resting on the
+// tray's lip and overhanging it is (88 %).
 inline constexpr double kOnTrayShare = 0.8;
 // How far from level a put object may lie: a pancake resting on the tray's floor and its
 // 12 mm lip is tilted at most 8°; one propped against the hot plate's rim far more.
@@ -76,9 +78,9 @@ class SilSession {
   [[nodiscard]] std::optional<PlanarPosition> locate(const vision::Image& plate_image) const;
   // The paper's rule on the tray image, counting only pixels whose depth puts them on the
   // tray: over its inner area, within kOnTrayHeight_m of its floor; and kOnTrayShare of the
-  // object's pixels must be over the tray rather than on the plate or the table. A pancake
-  // still held on the turner above the tray, or lying beside it or across the plate's rim, is
-  // in the picture but not on it.
+  // object's pixels in view must lie low over the tray. A pancake still held on the turner
+  // above the tray, lying beside it, or propped across the gap onto the plate's rim, is in the
+  // picture but not on it.
   [[nodiscard]] bool judge_success(const Cameras::Rgbd& tray) const;
   // Takes the tray camera's colour and depth, judges them; the colour image is kept in image.
   bool judge_tray(vision::Image& image);
