@@ -33,9 +33,9 @@ struct CompletionTimeParameters {
   float press_sign = 1.0f;
   // The arm is over the tray when θ1 is beyond this angle, on the side given by its sign.
   float put_theta1_rad = -0.45f;
-  // Faster than the torque drifts with the arm's own motion before the contact (up to about
-  // 2 N·m/s as the turner comes down), slower than the operator's press after it (4 N·m/s
-  // and more) [N·m/s].
+  // Faster than the torque drifts with the arm's own motion before the contact (mostly under
+  // 2 N·m/s as the turner comes down; a fast put that slows itself before the touch reaches
+  // 3), slower than the operator's press after it (4 N·m/s and more) [N·m/s].
   float rise_rate_Nm_s = 3.0f;
   // Samples either side of the one whose slope is fitted: 17 samples, 34 ms at 500 Hz,
   // average the encoders' quantisation steps out of the slope.
