@@ -133,24 +133,24 @@ bool SilSession::judge_success(const Cameras::Rgbd& tray) const {
   // overhanging its edge a little, is.
   constexpr double kLipMargin_m = 0.005;
   const std::vector<Cameras::Point> at = cameras_->points(*world_, CameraView::tray, tray.depth_m);
-  vision::Image on_tray = tray.image, over_tray_pixels = tray.image;
+  vision::Image on_tray = tray.image;
   const vision::Image colour = vision::mask_image(tray.image, vision::HsvRange{});
   PlaneFit plane;
+  int seen = 0, on = 0;  // the object's pixels in view, and those lying low over the tray
   for (std::size_t i = 0; i < at.size(); ++i) {
     const bool inside = over_tray(at[i].x, at[i].y);
     const bool over = over_tray(at[i].x, at[i].y, kLipMargin_m);
     const double height = at[i].z - Tray::kSurfaceZ_m;
-    // Lying on what is beneath it: the hot plate, or the table (at z = 0).
+    // Height above what is beneath it: the hot plate, or the table (at z = 0).
     const double below = at[i].z - (over_plate(at[i].x, at[i].y) ? HotPlate::kSurfaceZ_m : 0.0);
-    const bool lying_elsewhere = !over && below > -0.005 && below < kOnTrayHeight_m;
     const bool low_over_tray = over && height < kOnTrayHeight_m + Tray::kLipHeight_m;
     if (!inside || height < -0.005 || height > kOnTrayHeight_m) std::fill_n(&on_tray.rgb[3 * i], 3, std::uint8_t{0});
-    if (!low_over_tray) std::fill_n(&over_tray_pixels.rgb[3 * i], 3, std::uint8_t{0});
-    if (colour.rgb[3 * i] != 0 && (low_over_tray || lying_elsewhere || below < kOnTrayHeight_m)) plane.add(at[i].x, at[i].y, at[i].z);
+    if (colour.rgb[3 * i] == 0) continue;
+    ++seen;
+    if (low_over_tray) ++on;
+    if (low_over_tray || below < kOnTrayHeight_m) plane.add(at[i].x, at[i].y, at[i].z);
   }
   const int in_tray = vision::binarise(on_tray, vision::HsvRange{}, tray_region_).count;
-  const int on = vision::binarise(over_tray_pixels, vision::HsvRange{}).count;
-  const int seen = vision::binarise(tray.image, vision::HsvRange{}).count;
   return in_tray >= kSuccessPixels && static_cast<double>(on) >= kOnTrayShare * static_cast<double>(seen) &&
          plane.tilt_rad() <= kMaxTilt_rad;
 }
