@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "../support/held_arms.hpp"
 #include "turner/sil/scene.hpp"
 #include "turner/sil/world.hpp"
 
@@ -23,25 +24,13 @@ double slide_on_slope(double slope_rad, double heading_rad) {
   World world(object_spec(ObjectKind::pancake, 0.030));
   const PerJoint<double> upright{};
   world.reset(upright, upright, grid_position(GridPosition::center), 0.0);
-  auto hold = [&](ArmSide side) {
-    const PerJoint<double> q = world.angles(side);
-    const PerJoint<double> v = world.velocities(side);
-    PerJoint<double> tau{};
-    for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = -30.0 * q[i] - 1.0 * v[i];
-    return tau;
-  };
-  auto run = [&](double seconds) {
-    for (int k = 0; k < static_cast<int>(seconds / World::kTimestep_s); ++k) {
-      world.step(hold(ArmSide::leader), hold(ArmSide::follower), PerJoint<double>{});
-    }
-  };
-  run(0.5);  // settle flat
+  turner::testing::step_with_arms_held(world, upright, 0.5);  // settle flat
   const ObjectPose before = world.object_pose();
   mjModel* m = world.model();
   m->opt.gravity[0] = 9.81 * std::sin(slope_rad) * std::cos(heading_rad);
   m->opt.gravity[1] = 9.81 * std::sin(slope_rad) * std::sin(heading_rad);
   m->opt.gravity[2] = -9.81 * std::cos(slope_rad);
-  run(1.0);
+  turner::testing::step_with_arms_held(world, upright, 1.0);
   const ObjectPose after = world.object_pose();
   return std::hypot(after.x_m - before.x_m, after.y_m - before.y_m);
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/held_arms.hpp"
 #include "turner/dataset/episode_file.hpp"
 #include "turner/sil/demonstration.hpp"
 #include "turner/sil/demonstration_set.hpp"
@@ -143,14 +144,7 @@ bool settle_and_judge(SilSession& session, double x, double y, double z, double 
   double* q = d->qpos + m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "object")];
   q[0] = x, q[1] = y, q[2] = z;
   q[3] = std::cos(tilt_about_x_rad / 2), q[4] = std::sin(tilt_about_x_rad / 2), q[5] = 0.0, q[6] = 0.0;
-  auto hold = [&](ArmSide side) {
-    turner::PerJoint<double> tau{};
-    const auto a = world.angles(side);
-    const auto v = world.velocities(side);
-    for (std::size_t i = 0; i < tau.size(); ++i) tau[i] = 30.0 * (away[i] - a[i]) - 1.0 * v[i];
-    return tau;
-  };
-  for (int k = 0; k < 1000; ++k) world.step(hold(ArmSide::leader), hold(ArmSide::follower), turner::PerJoint<double>{});
+  turner::testing::step_with_arms_held(world, away, 2.0);
   resting = world.object_rests_on_tray();
   turner::vision::Image image;
   return session.judge_tray(image);
