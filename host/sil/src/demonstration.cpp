@@ -74,7 +74,7 @@ task::CompletionTimeParameters sil_completion_time_parameters() {
 
 SilSession::SilSession(const ObjectSpec& object, bool with_cameras)
     : world_(std::make_unique<World>(object)),
-      kinematics_(std::make_unique<BladeKinematics>(world_->model())),
+      kinematics_(std::make_unique<BladeKinematics>(world_->model(), world_->model(ArmSide::leader))),
       config_(sil_controller_config(*world_)),
       controller_(std::make_unique<control::BilateralController>()) {
   if (const auto error = controller_->configure(config_)) {
@@ -185,7 +185,7 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
   }
   // Planning gets a fresh copy of the model's kinematics each trial: solvers warm-started from
   // the previous trial's state would make a trial depend on the ones run before it.
-  const BladeKinematics kinematics(world_->model());
+  const BladeKinematics kinematics(world_->model(), world_->model(ArmSide::leader));
   std::mt19937_64 rng(spec.seed);
   const OperatorStyle style = human_style(spec.commanded_T_s, rng);
   std::normal_distribution<double> normal(0.0, 1.0);

@@ -44,33 +44,41 @@ BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, dou
   return {position, {length, width, normal}};
 }
 
-BladeKinematics::BladeKinematics(const mjModel_* model) : model_(mj_copyModel(nullptr, model)), data_(mj_makeData(model_)) {
+BladeKinematics::BladeKinematics(const mjModel_* world_model, const mjModel_* leader_model)
+    : model_(mj_copyModel(nullptr, world_model)),
+      data_(mj_makeData(model_)),
+      leader_model_(mj_copyModel(nullptr, leader_model)),
+      leader_data_(mj_makeData(leader_model_)) {
   model_->opt.disableflags |= mjDSBL_CONTACT;
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    const std::string name = std::string(mjcf_names::kFollowerPrefix) + "joint" + std::to_string(i + 1);
-    const int j = mj_name2id(model, mjOBJ_JOINT, name.c_str());
+  leader_model_->opt.disableflags |= mjDSBL_CONTACT;
+  auto joint_id = [](const mjModel* m, const std::string& name) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
     if (j < 0) throw std::runtime_error("SIL model has no " + name);
-    qpos_[i] = model->jnt_qposadr[j];
-    dof_[i] = model->jnt_dofadr[j];
-    lower_[i] = model->jnt_range[2 * j];
-    upper_[i] = model->jnt_range[2 * j + 1];
-    const std::string leader = std::string(mjcf_names::kLeaderPrefix) + "joint" + std::to_string(i + 1);
-    const int l = mj_name2id(model, mjOBJ_JOINT, leader.c_str());
-    if (l < 0) throw std::runtime_error("SIL model has no " + leader);
-    leader_qpos_[i] = model->jnt_qposadr[l];
-    leader_dof_[i] = model->jnt_dofadr[l];
+    return j;
+  };
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const int j = joint_id(model_, std::string(mjcf_names::kFollowerPrefix) + "joint" + std::to_string(i + 1));
+    qpos_[i] = model_->jnt_qposadr[j];
+    dof_[i] = model_->jnt_dofadr[j];
+    lower_[i] = model_->jnt_range[2 * j];
+    upper_[i] = model_->jnt_range[2 * j + 1];
+    const int l = joint_id(leader_model_, std::string(mjcf_names::kLeaderPrefix) + "joint" + std::to_string(i + 1));
+    leader_qpos_[i] = leader_model_->jnt_qposadr[l];
+    leader_dof_[i] = leader_model_->jnt_dofadr[l];
   }
-  const int twin = mj_name2id(model, mjOBJ_JOINT, "follower_finger_b");
-  const int leader_twin = mj_name2id(model, mjOBJ_JOINT, "leader_finger_b");
-  twin_qpos_ = model->jnt_qposadr[twin];
-  twin_dof_ = model->jnt_dofadr[twin];
-  leader_twin_qpos_ = model->jnt_qposadr[leader_twin];
-  leader_twin_dof_ = model->jnt_dofadr[leader_twin];
-  site_ = mj_name2id(model, mjOBJ_SITE, mjcf_names::kBladeSite);
+  const int twin = joint_id(model_, "follower_finger_b");
+  const int leader_twin = joint_id(leader_model_, "leader_finger_b");
+  twin_qpos_ = model_->jnt_qposadr[twin];
+  twin_dof_ = model_->jnt_dofadr[twin];
+  leader_twin_qpos_ = leader_model_->jnt_qposadr[leader_twin];
+  leader_twin_dof_ = leader_model_->jnt_dofadr[leader_twin];
+  site_ = mj_name2id(model_, mjOBJ_SITE, mjcf_names::kBladeSite);
   if (site_ < 0) throw std::runtime_error("SIL model has no blade site");
 }
 
 BladeKinematics::~BladeKinematics() {
+  mj_deleteData(leader_data_);
+  mj_deleteModel(leader_model_);
   mj_deleteData(data_);
   mj_deleteModel(model_);
 }
@@ -79,24 +87,30 @@ BladeKinematics::PairTorques BladeKinematics::inverse_dynamics(const PerJoint<do
                                                               const PerJoint<double>& qdd) const {
   // Only the arms' joints are set: the object's coordinates stay at rest where the model
   // put them (zeroing the whole of mjData each call would cost more than the dynamics).
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    for (const auto& [qadr, dof] : {std::pair{qpos_[i], dof_[i]}, std::pair{leader_qpos_[i], leader_dof_[i]}}) {
-      data_->qpos[qadr] = q[i];
-      data_->qvel[dof] = qd[i];
-      data_->qacc[dof] = qdd[i];
+  struct Arm {
+    mjData* data;
+    const PerJoint<int>& qpos;
+    const PerJoint<int>& dof;
+    int twin_qpos, twin_dof;
+  };
+  for (const Arm& a : {Arm{data_, qpos_, dof_, twin_qpos_, twin_dof_},
+                       Arm{leader_data_, leader_qpos_, leader_dof_, leader_twin_qpos_, leader_twin_dof_}}) {
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      a.data->qpos[a.qpos[i]] = q[i];
+      a.data->qvel[a.dof[i]] = qd[i];
+      a.data->qacc[a.dof[i]] = qdd[i];
     }
-  }
-  // The gripper's twin finger moves as its equality constraint says.
-  for (const auto& [qadr, dof] : {std::pair{twin_qpos_, twin_dof_}, std::pair{leader_twin_qpos_, leader_twin_dof_}}) {
-    data_->qpos[qadr] = -q[joint(8)];
-    data_->qvel[dof] = -qd[joint(8)];
-    data_->qacc[dof] = -qdd[joint(8)];
+    // The gripper's twin finger moves as its equality constraint says.
+    a.data->qpos[a.twin_qpos] = -q[joint(8)];
+    a.data->qvel[a.twin_dof] = -qd[joint(8)];
+    a.data->qacc[a.twin_dof] = -qdd[joint(8)];
   }
   mj_inverse(model_, data_);
+  mj_inverse(leader_model_, leader_data_);
   PairTorques t{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
     t.follower[i] = data_->qfrc_inverse[dof_[i]];
-    t.leader[i] = data_->qfrc_inverse[leader_dof_[i]];
+    t.leader[i] = leader_data_->qfrc_inverse[leader_dof_[i]];
   }
   return t;
 }
@@ -104,14 +118,16 @@ BladeKinematics::PairTorques BladeKinematics::inverse_dynamics(const PerJoint<do
 PerJoint<double> BladeKinematics::pair_inertia(const PerJoint<double>& q) const {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     data_->qpos[qpos_[i]] = q[i];
-    data_->qpos[leader_qpos_[i]] = q[i];
+    leader_data_->qpos[leader_qpos_[i]] = q[i];
   }
-  mj_kinematics(model_, data_);
-  mj_comPos(model_, data_);
-  mj_crb(model_, data_);
+  for (const auto& [m, d] : {std::pair{model_, data_}, std::pair{leader_model_, leader_data_}}) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+  }
   PerJoint<double> m{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    m[i] = data_->qM[model_->dof_Madr[dof_[i]]] + data_->qM[model_->dof_Madr[leader_dof_[i]]];
+    m[i] = data_->qM[model_->dof_Madr[dof_[i]]] + leader_data_->qM[leader_model_->dof_Madr[leader_dof_[i]]];
   }
   return m;
 }

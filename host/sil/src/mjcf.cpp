@@ -65,14 +65,14 @@ std::string turner_geoms() {
       fmt::arg("mb", Turner::kMass_kg * 0.5), fmt::arg("mu", Turner::kFriction));
 }
 
-std::string arm(const char* prefix, double base_y, bool with_turner) {
+std::string arm(const char* prefix, bool with_turner) {
   const auto links = arm_links();
   // The leader touches nothing; the follower's links collide with the scene (not each other).
   const char* collide = with_turner ? R"(contype="2" conaffinity="1")" : R"(contype="0" conaffinity="0")";
-  std::string body = fmt::format(R"(<body name="{p}base" pos="0 {y} 0">
+  std::string body = fmt::format(R"(<body name="{p}base" pos="0 0 0">
       <geom type="cylinder" size="0.045 0.018" pos="0 0 0.018" rgba="0.2 0.2 0.22 1" contype="0" conaffinity="0"/>
 )",
-                                 fmt::arg("p", prefix), fmt::arg("y", base_y));
+                                 fmt::arg("p", prefix));
   std::string closing;
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Link& l = links[i];
@@ -225,14 +225,12 @@ std::string world_mjcf(const ObjectSpec& object) {
       {object}
     </body>
     {follower}
-    {leader}
   </worldbody>
   <equality>
     <joint joint1="follower_finger_b" joint2="follower_joint8" polycoef="0 -1 0 0 0"/>
-    <joint joint1="leader_finger_b" joint2="leader_joint8" polycoef="0 -1 0 0 0"/>
   </equality>
   <actuator>
-    {fa}{la}
+    {fa}
   </actuator>
 </mujoco>
 )",
@@ -244,9 +242,31 @@ std::string world_mjcf(const ObjectSpec& object) {
       fmt::arg("tx", Tray::kCenterX_m), fmt::arg("ty", Tray::kCenterY_m), fmt::arg("thx", Tray::kHalfX_m),
       fmt::arg("thy", Tray::kHalfY_m), fmt::arg("tz2", Tray::kSurfaceZ_m / 2),
       fmt::arg("tlh", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2), fmt::arg("tlz", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2),
-      fmt::arg("object", object_geoms(object)), fmt::arg("follower", arm(mjcf_names::kFollowerPrefix, 0.0, true)),
-      fmt::arg("leader", arm(mjcf_names::kLeaderPrefix, kLeaderBaseY_m, false)),
-      fmt::arg("fa", actuators(mjcf_names::kFollowerPrefix)), fmt::arg("la", actuators(mjcf_names::kLeaderPrefix)));
+      fmt::arg("object", object_geoms(object)), fmt::arg("follower", arm(mjcf_names::kFollowerPrefix, true)),
+      fmt::arg("fa", actuators(mjcf_names::kFollowerPrefix)));
+}
+
+std::string leader_mjcf() {
+  // The same options as the world's, so that both arms step alike; nothing here collides.
+  return fmt::format(
+      R"(<mujoco model="turner_sil_leader">
+  <compiler angle="radian" inertiafromgeom="true"/>
+  <option timestep="0.002" gravity="0 0 -9.81">
+    <flag contact="disable"/>
+  </option>
+  <worldbody>
+    {leader}
+  </worldbody>
+  <equality>
+    <joint joint1="leader_finger_b" joint2="leader_joint8" polycoef="0 -1 0 0 0"/>
+  </equality>
+  <actuator>
+    {la}
+  </actuator>
+</mujoco>
+)",
+      fmt::arg("leader", arm(mjcf_names::kLeaderPrefix, false)),
+      fmt::arg("la", actuators(mjcf_names::kLeaderPrefix)));
 }
 
 }  // namespace turner::sil

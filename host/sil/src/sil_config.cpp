@@ -18,7 +18,7 @@ constexpr double kWristPitch_rad = -0.8;
 }  // namespace
 
 GravityFit identify_gravity(const World& world, ArmSide arm) {
-  const mjModel* m = world.model();
+  const mjModel* m = world.model(arm);
   mjData* d = mj_makeData(m);
   const std::string prefix = arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
   auto dof = [&](int n) { return m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())]; };
@@ -59,7 +59,7 @@ GravityFit identify_gravity(const World& world, ArmSide arm) {
 }
 
 PerJoint<float> identify_inertia(const World& world, ArmSide arm) {
-  const mjModel* m = world.model();
+  const mjModel* m = world.model(arm);
   mjData* d = mj_makeData(m);
   const std::string prefix = arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
   PerJoint<int> qadr{}, dof{};

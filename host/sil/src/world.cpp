@@ -40,15 +40,21 @@ const char* prefix(ArmSide arm) {
 
 }  // namespace
 
-World::World(const ObjectSpec& object) : object_(object), model_(load(world_mjcf(object))), data_(mj_makeData(model_)) {
+World::World(const ObjectSpec& object)
+    : object_(object),
+      model_(load(world_mjcf(object))),
+      data_(mj_makeData(model_)),
+      leader_model_(load(leader_mjcf())),
+      leader_data_(mj_makeData(leader_model_)) {
   for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {
     const int a = static_cast<int>(arm);
+    const mjModel* m = model(arm);
     for (std::size_t i = 0; i < kJointCount; ++i) {
       const std::string joint = std::string(prefix(arm)) + "joint" + std::to_string(i + 1);
-      const int j = require_id(model_, mjOBJ_JOINT, joint);
-      qpos_[a][i] = model_->jnt_qposadr[j];
-      dof_[a][i] = model_->jnt_dofadr[j];
-      actuator_[a][i] = require_id(model_, mjOBJ_ACTUATOR, std::string(prefix(arm)) + "motor" + std::to_string(i + 1));
+      const int j = require_id(m, mjOBJ_JOINT, joint);
+      qpos_[a][i] = m->jnt_qposadr[j];
+      dof_[a][i] = m->jnt_dofadr[j];
+      actuator_[a][i] = require_id(m, mjOBJ_ACTUATOR, std::string(prefix(arm)) + "motor" + std::to_string(i + 1));
     }
   }
   object_qpos_ = model_->jnt_qposadr[require_id(model_, mjOBJ_JOINT, mjcf_names::kObjectBody)];
@@ -56,10 +62,14 @@ World::World(const ObjectSpec& object) : object_(object), model_(load(world_mjcf
   tray_body_ = require_id(model_, mjOBJ_BODY, mjcf_names::kTrayBody);
   blade_site_ = require_id(model_, mjOBJ_SITE, mjcf_names::kBladeSite);
   blade_body_ = model_->site_bodyid[blade_site_];
-  mj_forward(model_, data_);  // positions of everything, cameras included, are valid from the start
+  // Positions of everything, cameras included, are valid from the start.
+  mj_forward(model_, data_);
+  mj_forward(leader_model_, leader_data_);
 }
 
 World::~World() {
+  mj_deleteData(leader_data_);
+  mj_deleteModel(leader_model_);
   mj_deleteData(data_);
   mj_deleteModel(model_);
 }
@@ -73,16 +83,15 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
                                 std::to_string(HotPlate::kHalfY_m - object_.radius_m - 0.005) + " m in y of (" +
                                 std::to_string(HotPlate::kCenterX_m) + ", " + std::to_string(HotPlate::kCenterY_m) + ")");
   }
-  mj_resetData(model_, data_);
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    data_->qpos[qpos_[0][i]] = leader[i];
-    data_->qpos[qpos_[1][i]] = follower[i];
-  }
-  // The twin fingers start where their equality constraint puts them.
-  for (const char* twin : {"leader_finger_b", "follower_finger_b"}) {
-    const int j = mj_name2id(model_, mjOBJ_JOINT, twin);
-    const int driver = mj_name2id(model_, mjOBJ_JOINT, twin[0] == 'l' ? "leader_joint8" : "follower_joint8");
-    data_->qpos[model_->jnt_qposadr[j]] = -data_->qpos[model_->jnt_qposadr[driver]];
+  for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {
+    mjModel* m = model(arm);
+    mjData* d = data(arm);
+    mj_resetData(m, d);
+    const PerJoint<double>& angles = arm == ArmSide::leader ? leader : follower;
+    for (std::size_t i = 0; i < kJointCount; ++i) d->qpos[qpos_[static_cast<int>(arm)][i]] = angles[i];
+    // The twin finger starts where its equality constraint puts it.
+    const int twin = require_id(m, mjOBJ_JOINT, std::string(prefix(arm)) + "finger_b");
+    d->qpos[m->jnt_qposadr[twin]] = -angles[joint(8)];
   }
   const double lowest = object_.kind == ObjectKind::hamburger_steak ? 0.004 : (object_.kind == ObjectKind::fried_egg ? 0.002 : 0.0025);
   double* q = data_->qpos + object_qpos_;
@@ -94,31 +103,35 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
   q[5] = 0.0;
   q[6] = std::sin(object_yaw_rad / 2);
   mj_forward(model_, data_);
+  mj_forward(leader_model_, leader_data_);
 }
 
 void World::step(const PerJoint<double>& leader_torque, const PerJoint<double>& follower_torque,
                  const PerJoint<double>& hand_torque) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    data_->ctrl[actuator_[0][i]] = leader_torque[i];
+    leader_data_->ctrl[actuator_[0][i]] = leader_torque[i];
+    leader_data_->qfrc_applied[dof_[0][i]] = hand_torque[i];
     data_->ctrl[actuator_[1][i]] = follower_torque[i];
-    data_->qfrc_applied[dof_[0][i]] = hand_torque[i];
   }
+  mj_step(leader_model_, leader_data_);
   mj_step(model_, data_);
 }
 
 double World::time() const { return data_->time; }
 
-bool World::unstable() const { return data_->warning[mjWARN_BADQACC].number > 0; }
+bool World::unstable() const {
+  return data_->warning[mjWARN_BADQACC].number > 0 || leader_data_->warning[mjWARN_BADQACC].number > 0;
+}
 
 PerJoint<double> World::angles(ArmSide arm) const {
   PerJoint<double> q{};
-  for (std::size_t i = 0; i < kJointCount; ++i) q[i] = data_->qpos[qpos_[static_cast<int>(arm)][i]];
+  for (std::size_t i = 0; i < kJointCount; ++i) q[i] = data(arm)->qpos[qpos_[static_cast<int>(arm)][i]];
   return q;
 }
 
 PerJoint<double> World::velocities(ArmSide arm) const {
   PerJoint<double> v{};
-  for (std::size_t i = 0; i < kJointCount; ++i) v[i] = data_->qvel[dof_[static_cast<int>(arm)][i]];
+  for (std::size_t i = 0; i < kJointCount; ++i) v[i] = data(arm)->qvel[dof_[static_cast<int>(arm)][i]];
   return v;
 }
 

@@ -28,8 +28,9 @@ BladePose blade_pose(const Vec3& position, double yaw_rad, double pitch_rad, dou
 
 class BladeKinematics {
  public:
-  // Works on its own copy of the model, with contacts disabled: the arms' free-space motion.
-  explicit BladeKinematics(const mjModel_* model);
+  // Works on its own copies of the world's model (the follower) and the leader's, with
+  // contacts disabled: the arms' free-space motion.
+  BladeKinematics(const mjModel_* world_model, const mjModel_* leader_model);
   ~BladeKinematics();
   BladeKinematics(const BladeKinematics&) = delete;
   BladeKinematics& operator=(const BladeKinematics&) = delete;
@@ -56,6 +57,8 @@ class BladeKinematics {
  private:
   mjModel_* model_;
   mjData_* data_;
+  mjModel_* leader_model_;
+  mjData_* leader_data_;
   int twin_qpos_ = 0;
   int twin_dof_ = 0;
   int leader_twin_qpos_ = 0;

@@ -1,7 +1,9 @@
-// The MuJoCo model of the SIL world, written from the CRANE-X7's published kinematic and
+// The MuJoCo models of the SIL world, written from the CRANE-X7's published kinematic and
 // inertial numbers with primitive geoms (its meshes are under a non-commercial licence):
-// the leader arm (which touches nothing), the follower arm holding the turner, the hot
-// plate, the tray, the two cameras and one object.
+// the world (the follower arm holding the turner, the hot plate, the tray, the two cameras
+// and one object) and, in a model of its own, the leader arm, which touches nothing. Kept
+// apart, the contact solver's system spans the follower and the object alone instead of
+// both arms: its cost grows with the square of the degrees of freedom.
 #pragma once
 
 #include <string>
@@ -21,9 +23,6 @@ inline constexpr const char* kPlateCamera = "plate_camera";
 inline constexpr const char* kTrayCamera = "tray_camera";
 }  // namespace mjcf_names
 
-// Where the leader stands: beside the follower, far enough away that the two never meet.
-inline constexpr double kLeaderBaseY_m = 1.2;
-
 // The turner held rigidly in the follower's hand: a handle along the hand's axis and a blade
 // cranked by kCrank_rad so that it lies flat while the handle points down at the plate.
 struct Turner {
@@ -41,5 +40,6 @@ struct Turner {
 };
 
 std::string world_mjcf(const ObjectSpec& object);
+std::string leader_mjcf();
 
 }  // namespace turner::sil

@@ -1,4 +1,5 @@
 // The MuJoCo world of the SIL plant: both arms, the scene and one object, stepped at 2 ms.
+// The leader, which touches nothing, is a model of its own, stepped alongside (mjcf.hpp).
 // Joint torques go in as motor commands; the operator's hand acts on the leader's joints as
 // applied generalised forces. Everything read here is ground truth; what the firmware sees
 // passes through the servo model (servo.hpp).
@@ -73,8 +74,10 @@ class World {
   };
   [[nodiscard]] Frame blade_frame() const;
 
-  mjModel_* model() const { return model_; }
-  mjData_* data() const { return data_; }
+  // The model and data holding an arm: the world's (follower, scene, object, cameras) or
+  // the leader's.
+  mjModel_* model(ArmSide arm = ArmSide::follower) const { return arm == ArmSide::leader ? leader_model_ : model_; }
+  mjData_* data(ArmSide arm = ArmSide::follower) const { return arm == ArmSide::leader ? leader_data_ : data_; }
 
  private:
   [[nodiscard]] bool touching(int body_a, int body_b) const;
@@ -82,7 +85,9 @@ class World {
   ObjectSpec object_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
-  PerJoint<int> qpos_[2]{};  // qpos address of each joint, per arm
+  mjModel_* leader_model_ = nullptr;
+  mjData_* leader_data_ = nullptr;
+  PerJoint<int> qpos_[2]{};  // qpos address of each joint, per arm, in that arm's model
   PerJoint<int> dof_[2]{};
   PerJoint<int> actuator_[2]{};
   int object_qpos_ = 0;
