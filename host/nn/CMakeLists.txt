@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 
 add_library(turner_nn_host STATIC
   src/adam.cpp
+  src/base_yaw_rotation.cpp
   src/batch.cpp
   src/blob_writer.cpp
   src/bptt.cpp

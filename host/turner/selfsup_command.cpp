@@ -26,7 +26,7 @@ struct Options {
   std::string shard;
   std::string demos;
   std::uint64_t seed = 1;
-  std::optional<double> input_noise, position_noise, offset_noise;
+  std::optional<double> input_noise, position_noise, offset_noise, yaw_spread;
   std::optional<std::size_t> fine_tune_epochs;
   bool report_only = false;
 };
@@ -52,6 +52,7 @@ void run(const Options& o) {
   if (o.input_noise) s.protocol.input_noise = *o.input_noise;
   if (o.position_noise) s.protocol.position_noise = *o.position_noise;
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
+  if (o.yaw_spread) s.protocol.yaw_spread_rad = *o.yaw_spread;
   if (o.fine_tune_epochs) s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
   s.threads = o.threads;
   s.shard = parse_shard(o.shard);
@@ -177,6 +178,10 @@ void add_selfsup_commands(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--offset-noise", o->offset_noise,
                   "training: an offset per sequence on the follower inputs (default: the preset's; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--yaw-spread", o->yaw_spread,
+                  "training: turn each sequence about the base by up to this angle, its command with it [rad] "
+                  "(default: the preset's; 0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fine-tune-epochs", o->fine_tune_epochs,
                   "epochs of each fine-tuning (default: the preset's; patience half of it)")

@@ -100,6 +100,11 @@ void add_train_command(CLI::App& app) {
                   "(normalised units; 0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--yaw-spread", c.yaw_spread_rad,
+                  "turn each training sequence about the base by an angle drawn from [-this, this] rad each epoch, "
+                  "its position command with it (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--clip", c.clip_norm, "gradient norm limit (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--seed", c.seed, "initialisation and shuffling seed")->capture_default_str();
   cmd->add_option("--threads", c.threads, "threads (results depend on the seed and this number only)")

@@ -10,9 +10,9 @@ namespace turner::nn_host {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x434E5254u;  // "TRNC"
-// Version 2 added the training noise (input, position, offset); a version 1 checkpoint was
-// trained without it.
-constexpr std::uint32_t kVersion = 2;
+// Version 2 added the training noise (input, position, offset), version 3 the turn about the
+// base; older checkpoints were trained without them.
+constexpr std::uint32_t kVersion = 3;
 
 void put_shape(ByteWriter& w, const NetShape& s) {
   for (const std::size_t v : {s.inputs, s.outputs, s.fed_back, s.layers, s.units}) w.put<std::uint64_t>(v);
@@ -35,7 +35,10 @@ void save_checkpoint(const TrainingState& s, const std::filesystem::path& path) 
        {c.layers, c.units, c.batch_size, c.max_epochs, c.patience, c.threads, c.feedback_warmup_epochs}) {
     w.put<std::uint64_t>(v);
   }
-  for (const double v : {c.learning_rate, c.feedback, c.clip_norm, c.input_noise, c.position_noise, c.offset_noise}) w.put(v);
+  for (const double v : {c.learning_rate, c.feedback, c.clip_norm, c.input_noise, c.position_noise, c.offset_noise,
+                         c.yaw_spread_rad}) {
+    w.put(v);
+  }
   w.put(c.seed);
   put_shape(w, s.shape);
   w.put(s.dataset_hash);
@@ -66,7 +69,7 @@ TrainingState load_checkpoint(const std::filesystem::path& path) {
   ByteReader header(bytes, what);
   if (header.get<std::uint32_t>() != kMagic) throw std::runtime_error(what + ": is not a turner training checkpoint");
   const auto version = header.get<std::uint32_t>();
-  if (version != kVersion && version != 1) {
+  if (version < 1 || version > kVersion) {
     throw std::runtime_error(what + ": was written by another version of turner: start the training afresh");
   }
   const std::span<const std::uint8_t> body(bytes.data(), bytes.size() - 4);
@@ -91,6 +94,7 @@ TrainingState load_checkpoint(const std::filesystem::path& path) {
     c.position_noise = r.get<double>();
     c.offset_noise = r.get<double>();
   }
+  if (version >= 3) c.yaw_spread_rad = r.get<double>();
   c.seed = r.get<std::uint64_t>();
   s.shape = get_shape(r);
   s.dataset_hash = r.get<std::uint64_t>();

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <stdexcept>
 #include <thread>
 
+#include "turner/nn_host/base_yaw_rotation.hpp"
 #include "turner/nn_host/bptt.hpp"
 #include "turner/nn_host/random.hpp"
 
@@ -49,8 +51,17 @@ TrainingState fresh_training(const TrainConfig& config, const NetShape& shape, s
 }
 
 Trainer::Trainer(const std::vector<SequenceData>& training, const std::vector<SequenceData>& validation,
-                 TrainingState state)
+                 TrainingState state, const MinMax* normalisation)
     : training_(training), validation_(validation), state_(std::move(state)), gradient_(state_.shape) {
+  if (normalisation != nullptr) normalisation_ = *normalisation;
+  if (state_.config.yaw_spread_rad > 0.0) {
+    if (state_.shape.inputs != nn::kInputs || state_.shape.outputs != nn::kOutputs) {
+      throw std::invalid_argument("turning the sequences about the base needs the S2SM model's inputs and outputs");
+    }
+    if (!normalisation_) {
+      throw std::invalid_argument("turning the sequences about the base needs the normalisation they were made with");
+    }
+  }
   for (std::size_t k = 0; k < std::max<std::size_t>(1, state_.config.threads); ++k) {
     shards_.push_back(std::make_unique<Shard>());
     shards_.back()->gradient = Parameters<float>(state_.shape);
@@ -82,8 +93,9 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
     const auto index = static_cast<std::uint64_t>(s - training_.data());
     SplitMix64 rng(c.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^ (0x9E3779B97F4A7C15ull * (index + 1)));
     SequenceData n = *s;
-    // Drawn in this order: the offsets of x and y, one offset per follower input, then the
-    // white noise step by step.
+    // Drawn in this order: the offsets of x and y, one offset per follower input, the white
+    // noise step by step, then the turn about the base (on the noisy values: a turn and an
+    // offset commute, and the offset of x, y then stays in the turned frame's units).
     if (c.position_noise > 0.0) {
       for (Eigen::Index i = follower; i < std::min<Eigen::Index>(n.inputs.rows(), follower + 2); ++i) {
         n.inputs.row(i).array() += static_cast<float>(c.position_noise * rng.gaussian());
@@ -98,6 +110,7 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
         for (Eigen::Index i = 0; i < follower; ++i) n.inputs(i, t) += sigma * static_cast<float>(rng.gaussian());
       }
     }
+    if (c.yaw_spread_rad > 0.0) rotate_about_base(n, *normalisation_, rng.uniform(-c.yaw_spread_rad, c.yaw_spread_rad));
     noisy.push_back(std::move(n));
   }
   return noisy;
@@ -107,7 +120,7 @@ double Trainer::batch_gradient(const std::vector<const SequenceData*>& clean, fl
   const TrainConfig& c = state_.config;
   std::vector<SequenceData> noisy;
   std::vector<const SequenceData*> batch = clean;
-  if (c.input_noise > 0.0 || c.position_noise > 0.0 || c.offset_noise > 0.0) {
+  if (c.input_noise > 0.0 || c.position_noise > 0.0 || c.offset_noise > 0.0 || c.yaw_spread_rad > 0.0) {
     noisy = with_training_noise(clean);
     for (std::size_t i = 0; i < noisy.size(); ++i) batch[i] = &noisy[i];
   }

@@ -55,7 +55,7 @@ BlobProvenance provenance_of(const TrainingState& s, const std::string& source) 
 
 RunResult run_training(const TrainingData& data, const RunOptions& o) {
   std::filesystem::create_directories(o.folder);
-  Trainer trainer(data.training_normalised, data.validation_normalised, starting_state(data, o));
+  Trainer trainer(data.training_normalised, data.validation_normalised, starting_state(data, o), &data.normalisation);
   std::size_t epochs_now = 0;
   while (!trainer.finished() && (!o.epochs_now || epochs_now < *o.epochs_now)) {
     const EpochRecord record = trainer.run_epoch();

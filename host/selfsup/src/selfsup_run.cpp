@@ -102,7 +102,7 @@ class Run {
             {"seed", p_.seed},       {"positions", p_.positions.size()}, {"times_s", p_.times_s},
             {"masses_kg", p_.masses_kg}, {"input_noise", p_.input_noise},
             {"position_noise", p_.position_noise}, {"offset_noise", p_.offset_noise},
-            {"fine_tune_epochs", p_.fine_tune.max_epochs}};
+            {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs}};
   }
 
   // A folder made by another format, or with other settings, is refused rather than mixed.

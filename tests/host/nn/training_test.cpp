@@ -100,6 +100,15 @@ TEST_F(SineTask, PositionAndOffsetNoiseEachChangeTraining) {
   }
 }
 
+TEST_F(SineTask, TheTurnAboutTheBaseIsRefusedForOtherModelsThanTheS2sm) {
+  TrainConfig c = small_config();
+  c.yaw_spread_rad = 0.1;
+  const NetShape shape = sine::shape(c.layers, c.units);
+  const MinMax m;
+  EXPECT_THROW(Trainer(training, validation, fresh_training(c, shape, 0), &m), std::invalid_argument);
+  EXPECT_THROW(Trainer(training, validation, fresh_training(c, shape, 0)), std::invalid_argument);
+}
+
 TEST_F(SineTask, ResumedRunEndsWhereAnUninterruptedOneEnds) {
   TrainConfig c = small_config();
   // The checkpoint keeps the noise settings, and the noise of later epochs repeats.

@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "turner/nn_host/adam.hpp"
 #include "turner/nn_host/batch.hpp"
+#include "turner/nn_host/min_max.hpp"
 #include "turner/nn_host/parameters.hpp"
 
 namespace turner::nn_host {
@@ -54,6 +56,11 @@ struct TrainConfig {
   // follower input: a follower displaced as a whole, whose path no longer tells where the
   // task goes, so that the commands must. 0 turns it off.
   double offset_noise = 0.0;
+  // Half-width [rad] of the uniform spread of δ by which each sequence is turned about the
+  // base in each epoch (base_yaw_rotation.hpp), with its position command: paths for the
+  // positions between the demonstrated ones. 0 turns it off; otherwise the trainer needs
+  // the normalisation the sequences were made with.
+  double yaw_spread_rad = 0.0;
   std::uint64_t seed = 1;
   std::size_t threads = 2;
 };
@@ -84,8 +91,11 @@ TrainingState fresh_training(const TrainConfig& config, const NetShape& shape, s
 
 class Trainer {
  public:
-  // The sequences must outlive the trainer.
-  Trainer(const std::vector<SequenceData>& training, const std::vector<SequenceData>& validation, TrainingState state);
+  // The sequences must outlive the trainer. normalisation: the ranges the sequences were
+  // normalised with, needed for the turn about the base (throws std::invalid_argument when
+  // the config asks for it without).
+  Trainer(const std::vector<SequenceData>& training, const std::vector<SequenceData>& validation, TrainingState state,
+          const MinMax* normalisation = nullptr);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -112,6 +122,7 @@ class Trainer {
   const std::vector<SequenceData>& training_;
   const std::vector<SequenceData>& validation_;
   TrainingState state_;
+  std::optional<MinMax> normalisation_;
   std::vector<std::unique_ptr<Shard>> shards_;
   Parameters<float> gradient_;
 };

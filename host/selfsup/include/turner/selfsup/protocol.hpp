@@ -56,6 +56,9 @@ struct Protocol {
   double input_noise = 0.2;
   double position_noise = 0.3;
   double offset_noise = 0.15;
+  // Each training sequence turned about the base by up to this angle each epoch, its
+  // position command with it (nn_host::TrainConfig::yaw_spread_rad); 0: none.
+  double yaw_spread_rad = 0.0;
   bool float_comparison = true;
   bool ablation = true;
   bool untrained_objects = true;
