@@ -109,6 +109,7 @@ class Device final : public AutonomousDevice::Parts {
   AutonomousOutcome run(SilSession& session, const AutonomousSpec& spec) override {
     World& world = session.world();
     world.reset(home_, home_, spec.position, spec.object_yaw_rad);
+    world.remove_leader();
     rig_.reset();
     dataset::Episode e;
     e.id = spec.id;

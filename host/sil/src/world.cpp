@@ -104,6 +104,7 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
   q[6] = std::sin(object_yaw_rad / 2);
   mj_forward(model_, data_);
   mj_forward(leader_model_, leader_data_);
+  leader_present_ = true;
 }
 
 void World::step(const PerJoint<double>& leader_torque, const PerJoint<double>& follower_torque,
@@ -113,7 +114,7 @@ void World::step(const PerJoint<double>& leader_torque, const PerJoint<double>& 
     leader_data_->qfrc_applied[dof_[0][i]] = hand_torque[i];
     data_->ctrl[actuator_[1][i]] = follower_torque[i];
   }
-  mj_step(leader_model_, leader_data_);
+  if (leader_present_) mj_step(leader_model_, leader_data_);
   mj_step(model_, data_);
 }
 

@@ -57,8 +57,11 @@ struct Protocol {
   double position_noise = 0.3;
   double offset_noise = 0.15;
   // Each training sequence turned about the base by up to this angle each epoch, its
-  // position command with it (nn_host::TrainConfig::yaw_spread_rad); 0: none.
-  double yaw_spread_rad = 0.0;
+  // position command with it (nn_host::TrainConfig::yaw_spread_rad); 0: none. The original
+  // model, one trial per cell of the grid (two training seeds): 0.16 rad 79.8 % and 80.3 %
+  // (the middle column 54 and 57 of 66), 0.12 rad 75.3 %, 0.08 rad 59.6 %, 0.20 rad 58.1 %,
+  // none 51.0 % (the middle column 3 of 66).
+  double yaw_spread_rad = 0.16;
   bool float_comparison = true;
   bool ablation = true;
   bool untrained_objects = true;

@@ -38,6 +38,10 @@ class World {
   void reset(const PerJoint<double>& leader, const PerJoint<double>& follower, PlanarPosition object,
              double object_yaw_rad);
 
+  // Autonomous operation runs without the leader arm (Sec. IV-B): from now until the next
+  // reset its model is not stepped and its angles stay where the reset put them.
+  void remove_leader() { leader_present_ = false; }
+
   // One physics step under motor torques (clamped to the servos' stall torques by the model)
   // and the operator's hand torques on the leader.
   void step(const PerJoint<double>& leader_torque, const PerJoint<double>& follower_torque,
@@ -87,6 +91,7 @@ class World {
   mjData_* data_ = nullptr;
   mjModel_* leader_model_ = nullptr;
   mjData_* leader_data_ = nullptr;
+  bool leader_present_ = true;
   PerJoint<int> qpos_[2]{};  // qpos address of each joint, per arm, in that arm's model
   PerJoint<int> dof_[2]{};
   PerJoint<int> actuator_[2]{};
