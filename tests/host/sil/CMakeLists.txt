@@ -1,6 +1,7 @@
 add_executable(turner-tests-sil
   completion_time_detector_test.cpp
   friction_test.cpp
+  leader_model_test.cpp
   dataset_test.cpp
   sil_trial_test.cpp
   vision_test.cpp
