@@ -35,6 +35,7 @@ const char* parameter_name(ConfigParameter p) {
     case ConfigParameter::velocity_limit: return "velocity limit";
     case ConfigParameter::angle_range: return "angle range";
     case ConfigParameter::theta3_hold: return "theta3 hold angle";
+    case ConfigParameter::angle_tolerance: return "angle range tolerance";
   }
   return "unknown parameter";
 }
@@ -139,6 +140,9 @@ std::optional<ConfigError> validate(const ControllerConfig& config) {
   if (auto e = check_joints(config.limits.velocity_rad_s, ConfigParameter::velocity_limit, Sign::positive)) return e;
   if (auto e = check_joints(config.limits.angle_min_rad, ConfigParameter::angle_range, Sign::any)) return e;
   if (auto e = check_joints(config.limits.angle_max_rad, ConfigParameter::angle_range, Sign::any)) return e;
+  if (const auto problem = check(config.limits.angle_tolerance_rad, Sign::non_negative)) {
+    return ConfigError{ConfigParameter::angle_tolerance, 0, *problem};
+  }
   for (std::size_t i = 0; i < kJointCount; ++i) {
     if (!(config.limits.angle_min_rad[i] < config.limits.angle_max_rad[i])) {
       return ConfigError{ConfigParameter::angle_range, static_cast<std::uint8_t>(i + 1), ConfigProblem::empty_range};

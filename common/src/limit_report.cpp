@@ -18,7 +18,7 @@ PerJoint<float> limit_torque(const PerJoint<float>& torque, const PerJoint<float
     out[i] = math::clamp(torque[i], -limits.torque[i], limits.torque[i]);
     if (out[i] != torque[i]) report.torque_saturated |= bit;
     if (math::abs(omega[i]) > limits.velocity_rad_s[i]) report.over_velocity |= bit;
-    if (theta[i] < limits.angle_min_rad[i] || theta[i] > limits.angle_max_rad[i]) report.out_of_range |= bit;
+    if (limits.out_of_range(i, theta[i])) report.out_of_range |= bit;
   }
   return out;
 }

@@ -76,6 +76,9 @@ TEST(ControllerConfig, OtherRangeChecks) {
   c.limits.angle_min_rad[3] = 0.5f;
   EXPECT_EQ(text(*validate(c)), "angle range of joint 4 must have its minimum below its maximum");
   c = paper_config();
+  c.limits.angle_tolerance_rad = -0.01f;
+  EXPECT_EQ(text(*validate(c)), "angle range tolerance must not be negative");
+  c = paper_config();
   c.theta3_hold_rad = 3.0f;
   EXPECT_EQ(text(*validate(c)), "theta3 hold angle of joint 3 must lie within the joint's angle range");
   c = paper_config();

@@ -37,6 +37,19 @@ TEST(LimitReport, VelocityAndAngleFaults) {
   EXPECT_TRUE(report.faulted());
 }
 
+TEST(LimitReport, AJointAtItsStopIsNoFaultOnePastTheToleranceIs) {
+  const ControllerConfig c = paper_config();
+  const float stop = c.limits.angle_min_rad[5];  // θ6 at −90°
+  for (const float past : {0.0f, 0.0015f, 0.03f, 0.04f}) {
+    PerJoint<float> theta{};
+    theta[5] = stop - past;
+    LimitReport report;
+    limit_torque(PerJoint<float>{}, theta, PerJoint<float>{}, c.limits, report);
+    EXPECT_EQ(report.out_of_range != 0, past > c.limits.angle_tolerance_rad) << past;
+  }
+  EXPECT_TRUE(c.limits.out_of_range(5, NAN));
+}
+
 TEST(LimitReport, NonFiniteTorqueBecomesZeroAndIsReported) {
   const ControllerConfig c = paper_config();
   PerJoint<float> torque{};

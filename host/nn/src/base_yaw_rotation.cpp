@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "turner/math/min_jerk.hpp"
 #include "turner/nn/s2sm_io.hpp"
 
 namespace turner::nn_host {
@@ -10,9 +11,8 @@ namespace {
 
 constexpr double kStep_s = 0.02;  // the model's 50 Hz
 
-// Minimum-jerk progress over s ∈ [0, 1] and its slope.
-double min_jerk(double s) { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
-double min_jerk_slope(double s) { return 30.0 * s * s * (1.0 - s) * (1.0 - s); }
+using math::min_jerk;
+using math::min_jerk_slope;
 
 // Where the values sit in a response: θ of the learned joints, then θ̇ (θ1 is the first).
 constexpr std::size_t kTheta1 = 0;

@@ -6,16 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "turner/math/min_jerk.hpp"
 #include "turner/sil/mjcf.hpp"
 
 namespace turner::sil {
 namespace {
 
-// Minimum-jerk progress, 10s³ − 15s⁴ + 6s⁵.
-double min_jerk(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
-}
+using math::min_jerk;
 
 double lerp(double a, double b, double s) { return a + (b - a) * s; }
 

@@ -22,6 +22,15 @@ struct JointLimits {
   PerJoint<float> velocity_rad_s;   // |θ̇| beyond which a fault is reported
   PerJoint<float> angle_min_rad;
   PerJoint<float> angle_max_rad;
+  // An arm pressed against a joint's stop reads at it or a count past it (the stop gives a
+  // little, the encoder rounds): that is the joint at its limit, not a fault. Past the range
+  // by more than this, it is.
+  float angle_tolerance_rad = 2.0f * 3.14159265f / 180.0f;
+
+  // θ of joint i (0-based) beyond its range and the tolerance; non-finite θ counts as beyond.
+  [[nodiscard]] bool out_of_range(std::size_t i, float theta) const {
+    return !(theta >= angle_min_rad[i] - angle_tolerance_rad && theta <= angle_max_rad[i] + angle_tolerance_rad);
+  }
 };
 
 struct ControllerConfig {
@@ -53,6 +62,7 @@ enum class ConfigParameter : std::uint8_t {
   velocity_limit,
   angle_range,
   theta3_hold,
+  angle_tolerance,
 };
 
 enum class ConfigProblem : std::uint8_t {

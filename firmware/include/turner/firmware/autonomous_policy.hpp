@@ -55,9 +55,7 @@ class AutonomousPolicy {
     const control::ArmResponse next =
         nn::unpack_response(nn::predicted_leader(engine_.output()), config.theta3_hold_rad);
     for (std::size_t i = 0; i < kJointCount; ++i) {
-      if (!(next.theta[i] >= config.limits.angle_min_rad[i] && next.theta[i] <= config.limits.angle_max_rad[i])) {
-        return PolicyStatus::bad_output;
-      }
+      if (config.limits.out_of_range(i, next.theta[i])) return PolicyStatus::bad_output;
     }
     command_ = next;
     ++predictions_;
