@@ -94,8 +94,8 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
     SplitMix64 rng(c.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^ (0x9E3779B97F4A7C15ull * (index + 1)));
     SequenceData n = *s;
     // Drawn in this order: the offsets of x and y, one offset per follower input, the white
-    // noise step by step, then the turn about the base (on the noisy values: a turn and an
-    // offset commute, and the offset of x, y then stays in the turned frame's units).
+    // noise step by step, then the angle of the turn about the base, applied to the noisy
+    // sequence.
     if (c.position_noise > 0.0) {
       for (Eigen::Index i = follower; i < std::min<Eigen::Index>(n.inputs.rows(), follower + 2); ++i) {
         n.inputs.row(i).array() += static_cast<float>(c.position_noise * rng.gaussian());
