@@ -7,6 +7,7 @@ add_library(turner_sil STATIC
   src/dynamixel_rig.cpp
   src/kinematics.cpp
   src/mjcf.cpp
+  src/object_end.cpp
   src/operator.cpp
   src/scene.cpp
   src/servo.cpp

@@ -111,6 +111,7 @@ void survey(const SurveyCommandOptions& o) {
   int successes = 0, disagreements = 0;
   double worst_time_error = 0.0, sum_time_error = 0.0, worst_position_error = 0.0;
   int timed = 0;
+  std::map<std::string, int> failure_ends;
   for (const auto& t : trials) {
     auto& cell = cells[{static_cast<int>(t.position), t.commanded_T_s}];
     cell.second++;
@@ -130,6 +131,10 @@ void survey(const SurveyCommandOptions& o) {
         sum_time_error += e;
         timed++;
       }
+    } else {
+      failure_ends[t.object_end]++;
+      fmt::print("  failed: {} T={:g} s {:.0f} g trial {}: the object ended: {}\n", sil::position_name(t.position),
+                 t.commanded_T_s, t.mass_kg * 1000.0, t.trial, t.object_end);
     }
     if (t.success_vision != t.success_truth) {
       ++disagreements;
@@ -148,6 +153,11 @@ void survey(const SurveyCommandOptions& o) {
     fmt::print("\n");
   }
   fmt::print("overall {}/{} = {:.1f} %\n", successes, trials.size(), 100.0 * successes / static_cast<double>(trials.size()));
+  if (!failure_ends.empty()) {
+    std::string ends;
+    for (const auto& [end, n] : failure_ends) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", end, n);
+    fmt::print("failures by where the object ended (simulation): {}\n", ends);
+  }
   fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials\n", disagreements,
              trials.size());
   if (timed > 0) {

@@ -12,6 +12,7 @@
 #include "turner/hal/sil/packet_pipe.hpp"
 #include "turner/nn/float_lstm.hpp"
 #include "turner/sil/dynamixel_rig.hpp"
+#include "turner/sil/object_end.hpp"
 #include "turner/sil/sil_config.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 #include "turner/sil/task_plan.hpp"
@@ -180,22 +181,7 @@ class Device final : public AutonomousDevice::Parts {
     }
     truth.object_on_tray = world.object_rests_on_tray();
     e.truth = truth;
-    const ObjectPose end = world.object_pose();
-    const bool ended_over_plate = over_plate(end.x_m, end.y_m);
-    const bool ended_over_tray = over_tray(end.x_m, end.y_m);
-    // On the tray even where it still lies partly on the blade (the arm is held where the run
-    // ended): what the tray camera and a person judging the trial see.
-    if (world.unstable()) {
-      out.object_end = "unstable";
-    } else if (truth.object_on_tray || (ended_over_tray && end.z_m < Tray::kSurfaceZ_m + kOnTrayHeight_m)) {
-      out.object_end = "tray";
-    } else if (ended_over_plate && end.z_m < HotPlate::kSurfaceZ_m + 0.03) {
-      out.object_end = "plate";
-    } else if (end.z_m > std::min(HotPlate::kSurfaceZ_m, Tray::kSurfaceZ_m) + 0.03) {
-      out.object_end = "turner";
-    } else {
-      out.object_end = "dropped";
-    }
+    out.object_end = object_end(world);
     e.measured_completion_time_s = detector.completion_time() ? static_cast<double>(*detector.completion_time()) : -1.0;
     if (session.has_cameras()) {
       e.success = session.judge_tray(e.end_image);

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "turner/sil/demonstration_set.hpp"
+#include "turner/sil/object_end.hpp"
 
 namespace turner::sil {
 
@@ -70,7 +71,8 @@ std::vector<SurveyTrial> survey(const SurveyOptions& o, const std::function<void
                       e.measured_completion_time_s,
                       e.truth->object_tray_contact_s,
                       std::hypot(e.command.x_m - e.truth->x_m, e.command.y_m - e.truth->y_m),
-                      o.replay_from_T_s};
+                      o.replay_from_T_s,
+                      object_end(session.world())};
         const std::lock_guard<std::mutex> lock(progress_mutex);
         if (progress) progress(++done, conditions.size());
       });

@@ -3,6 +3,7 @@ add_executable(turner-tests-sil
   friction_test.cpp
   leader_model_test.cpp
   dataset_test.cpp
+  object_end_test.cpp
   sil_trial_test.cpp
   vision_test.cpp
 )

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "turner/sil/demonstration.hpp"
@@ -24,6 +25,7 @@ struct SurveyTrial {
   double tray_contact_s;         // ground truth, < 0 if none
   double position_error_m;       // start image vs true position
   std::optional<double> replayed_from_T_s;
+  std::string object_end;  // where the object ended, from the simulation (object_end.hpp)
 };
 
 struct SurveyOptions {
