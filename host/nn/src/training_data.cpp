@@ -4,6 +4,7 @@
 
 #include "turner/nn/normalisation.hpp"
 #include "turner/nn_host/episode_sequences.hpp"
+#include "turner/nn_host/evaluation.hpp"
 
 namespace turner::nn_host {
 
@@ -11,7 +12,11 @@ TrainingData prepare(const DemonstrationSplit& split, const MinMax* keep) {
   TrainingData d;
   d.source = split.source;
   d.training = to_sequences(split.training, "training");
-  d.validation = to_sequences(split.validation, "validation");
+  // Validation on one of each episode's downsampling phases, at a tenth of the cost: the ten
+  // are the same motion sampled 2 ms apart. Over the 120 epochs of the original model the
+  // first phase's loss is 0.4–3.5 % above all ten's, ranks the epochs alike (Spearman 0.999)
+  // and picks the same one; the training itself does not depend on it.
+  d.validation = whole_episodes(to_sequences(split.validation, "validation"));
   d.hash = dataset_hash(d.training, d.validation);
   d.normalisation = keep != nullptr ? *keep : fit_min_max(d.training);
   d.training_normalised = normalise(d.training, d.normalisation);

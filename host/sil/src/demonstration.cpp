@@ -183,9 +183,10 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
   if (spec.object.kind != world_->object().kind || spec.object.mass_kg != world_->object().mass_kg) {
     throw std::invalid_argument("demonstration " + spec.id + " asks for another object than this session's");
   }
-  // Planning gets a fresh copy of the model's kinematics each trial: solvers warm-started from
-  // the previous trial's state would make a trial depend on the ones run before it.
-  const BladeKinematics kinematics(world_->model(), world_->model(ArmSide::leader));
+  // Planning starts from the kinematics' reset state each trial: solvers warm-started from the
+  // previous trial's state would make a trial depend on the ones run before it.
+  kinematics_->reset();
+  const BladeKinematics& kinematics = *kinematics_;
   std::mt19937_64 rng(spec.seed);
   const OperatorStyle style = human_style(spec.commanded_T_s, rng);
   std::normal_distribution<double> normal(0.0, 1.0);

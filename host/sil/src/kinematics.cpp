@@ -76,6 +76,11 @@ BladeKinematics::BladeKinematics(const mjModel_* world_model, const mjModel_* le
   if (site_ < 0) throw std::runtime_error("SIL model has no blade site");
 }
 
+void BladeKinematics::reset() {
+  mj_resetData(model_, data_);
+  mj_resetData(leader_model_, leader_data_);
+}
+
 BladeKinematics::~BladeKinematics() {
   mj_deleteData(leader_data_);
   mj_deleteModel(leader_model_);

@@ -35,6 +35,10 @@ class BladeKinematics {
   BladeKinematics(const BladeKinematics&) = delete;
   BladeKinematics& operator=(const BladeKinematics&) = delete;
 
+  // Back to the state its copies were made in: a trial planned after reset() cannot depend
+  // on what was planned before it (the search warm-starts from whatever its data holds).
+  void reset();
+
   [[nodiscard]] BladePose forward(const PerJoint<double>& q) const;
 
   // Joint angles that put the blade at the target, starting the search from seed; nothing
