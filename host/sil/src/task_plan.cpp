@@ -89,13 +89,12 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const BladeWaypoint under{rim_x - 0.003 - half_blade, py, resting(plate, kPress_m), 0.0, kSlidePitch_rad, 0.0};
   // However fast, the object is lifted clear of the rim: in a hurry the arm lags the hand by
   // 3 to 4 cm in the lift, and a lift cut short leaves the blade below the rim when the carry
-  // starts (at T = 3 s, 4 trials a cell: 34 of 72 succeed with the lift lowered by 40 %, 54 of
+  // starts (at T = 3 s, 4 trials a cell: 34 of 72 succeed with the lift lowered by 40 %, 58 of
   // 72 with it whole). The carry then comes down to the hurried height, level, at the lifted
   // pitch: the less the turner has to move over the tray, the less the arms lag behind the hand.
   const double hurry = std::clamp((6.0 - T) / 3.0, 0.0, 1.0);
-  const double lift_height = style.lift_height_m;
   const double hurried_height = style.lift_height_m * (1.0 - 0.4 * hurry);
-  const BladeWaypoint lifted{under.x_m, py, plate + lift_height, 0.0, style.lift_pitch_rad, 0.0};
+  const BladeWaypoint lifted{under.x_m, py, plate + style.lift_height_m, 0.0, style.lift_pitch_rad, 0.0};
 
   // Over the tray the blade points away from the base, its tip just past the tray's centre so
   // that what slides off the tip lands in the middle.
