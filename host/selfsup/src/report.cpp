@@ -11,6 +11,7 @@
 
 #include "turner/dataset/episode_file.hpp"
 #include "turner/selfsup/grid.hpp"
+#include "turner/sil/object_end.hpp"
 #include "turner/selfsup/trial_log.hpp"
 #include "turner/selfsup/trial_runner.hpp"
 
@@ -95,11 +96,7 @@ std::optional<StageSummary> summarise(const fs::path& run, const std::string& st
       std::string how = r.end_mode == "safe" ? "SAFE (" + r.safe_reason + ")"
                         : r.completion_time_s < 0 ? "no press on the tray"
                                                   : "pressed on the tray";
-      static const std::map<std::string, std::string> ends = {
-          {"tray", "object on the tray"},       {"plate", "object left on the plate"},
-          {"turner", "object still on the turner"}, {"dropped", "object dropped beside plate and tray"},
-          {"unstable", "the simulation went unstable (MuJoCo restarted it)"}};
-      if (const auto it = ends.find(r.object_end); it != ends.end()) how += ", " + it->second;
+      if (const auto end = sil::describe_object_end(r.object_end)) how += fmt::format(", {}", *end);
       ++s.failures[how];
     }
   }

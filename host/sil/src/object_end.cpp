@@ -20,4 +20,13 @@ std::string object_end(const World& world) {
   return "dropped";
 }
 
+std::optional<std::string_view> describe_object_end(std::string_view end) {
+  if (end == "tray") return "object on the tray";
+  if (end == "plate") return "object left on the plate";
+  if (end == "turner") return "object still on the turner";
+  if (end == "dropped") return "object dropped beside plate and tray";
+  if (end == "unstable") return "the simulation went unstable (MuJoCo restarted it)";
+  return std::nullopt;
+}
+
 }  // namespace turner::sil

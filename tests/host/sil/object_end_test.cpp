@@ -56,4 +56,12 @@ TEST_F(ObjectEnd, AnObjectOnTheTableBesideBothWasDropped) {
   EXPECT_EQ(object_end(world_), "dropped");
 }
 
+TEST(ObjectEndNames, EachEndHasADescriptionForTheReportsAndNoOtherNameHas) {
+  for (const char* end : {"tray", "plate", "turner", "dropped", "unstable"}) {
+    EXPECT_TRUE(describe_object_end(end).has_value()) << end;
+  }
+  EXPECT_FALSE(describe_object_end("floor").has_value());
+  EXPECT_FALSE(describe_object_end("").has_value());
+}
+
 }  // namespace
