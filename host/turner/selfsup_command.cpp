@@ -28,6 +28,8 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<double> input_noise, position_noise, offset_noise, yaw_spread;
   std::optional<std::size_t> fine_tune_epochs;
+  std::optional<double> fine_tune_rate;
+  std::optional<bool> equal_sequences;
   bool report_only = false;
 };
 
@@ -54,6 +56,8 @@ void run(const Options& o) {
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
   if (o.yaw_spread) s.protocol.yaw_spread_rad = *o.yaw_spread;
   if (o.fine_tune_epochs) s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
+  if (o.fine_tune_rate) s.protocol.fine_tune_learning_rate = *o.fine_tune_rate;
+  if (o.equal_sequences) s.protocol.equal_sequences = *o.equal_sequences;
   s.threads = o.threads;
   s.shard = parse_shard(o.shard);
   s.demos = o.demos;
@@ -186,6 +190,11 @@ void add_selfsup_commands(CLI::App& app) {
   cmd->add_option("--fine-tune-epochs", o->fine_tune_epochs,
                   "epochs of each fine-tuning (default: the preset's; patience half of it)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--fine-tune-rate", o->fine_tune_rate, "Adam's learning rate in each fine-tuning (default: the preset's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--equal-sequences", o->equal_sequences,
+                  "fine-tuning: every sequence's loss counts alike, whatever its length (true/false; default: the "
+                  "preset's)");
   cmd->add_flag("--report-only", o->report_only, "only rewrite the report from what the run folder holds");
   cmd->callback([o] { run(*o); });
 

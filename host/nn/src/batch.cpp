@@ -5,7 +5,7 @@
 namespace turner::nn_host {
 
 template <typename S>
-Batch<S> make_batch(std::vector<const SequenceData*> sequences) {
+Batch<S> make_batch(std::vector<const SequenceData*> sequences, double reference_steps) {
   // Stable, so that equal lengths keep the caller's (seeded, shuffled) order.
   std::stable_sort(sequences.begin(), sequences.end(),
                    [](const SequenceData* a, const SequenceData* b) { return a->inputs.cols() > b->inputs.cols(); });
@@ -27,10 +27,23 @@ Batch<S> make_batch(std::vector<const SequenceData*> sequences) {
     }
     batch.values += static_cast<std::size_t>(s.targets.size());
   }
+  if (reference_steps > 0.0) {
+    batch.weights.resize(b);
+    for (Eigen::Index j = 0; j < b; ++j) {
+      batch.weights(j) = static_cast<S>(reference_steps / static_cast<double>(sequences[static_cast<std::size_t>(j)]->inputs.cols()));
+    }
+  }
   return batch;
 }
 
-template Batch<float> make_batch(std::vector<const SequenceData*>);
-template Batch<double> make_batch(std::vector<const SequenceData*>);
+double mean_steps(const std::vector<const SequenceData*>& sequences) {
+  if (sequences.empty()) return 0.0;
+  double steps = 0.0;
+  for (const SequenceData* s : sequences) steps += static_cast<double>(s->inputs.cols());
+  return steps / static_cast<double>(sequences.size());
+}
+
+template Batch<float> make_batch(std::vector<const SequenceData*>, double);
+template Batch<double> make_batch(std::vector<const SequenceData*>, double);
 
 }  // namespace turner::nn_host

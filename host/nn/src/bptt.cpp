@@ -19,11 +19,14 @@ void add_column_sums(Vector&& sum, const Block& m) {
   for (Index c = 0; c < m.cols(); ++c) sum += m.col(c);
 }
 
-template <typename Block>
-double sum_of_squares(const Block& m) {
+// Σ over columns of weight(c) · (squared column norm); weights empty: all 1.
+template <typename Block, typename Weights>
+double sum_of_squares(const Block& m, const Weights& weights) {
   double s = 0.0;
   for (Index c = 0; c < m.cols(); ++c) {
-    for (Index r = 0; r < m.rows(); ++r) s += static_cast<double>(m(r, c)) * static_cast<double>(m(r, c));
+    double column = 0.0;
+    for (Index r = 0; r < m.rows(); ++r) column += static_cast<double>(m(r, c)) * static_cast<double>(m(r, c));
+    s += weights.size() == 0 ? column : static_cast<double>(weights(c)) * column;
   }
   return s;
 }
@@ -78,7 +81,7 @@ S Bptt<S>::forward(const Parameters<S>& p, const Batch<S>& batch, S feedback) {
     y.noalias() = p.wy() * h_[L - 1].middleCols(col + B, n);
     y.colwise() += p.by();
     dy_.leftCols(n) = y - batch.targets.middleCols(col, n);
-    sse += sum_of_squares(dy_.leftCols(n));
+    sse += sum_of_squares(dy_.leftCols(n), batch.weights);
   }
   return static_cast<S>(sse);
 }
@@ -114,6 +117,7 @@ void Bptt<S>::backward(const Parameters<S>& p, const Batch<S>& batch, S feedback
 
     auto dy = dy_.leftCols(n);
     dy = (S(2) * loss_scale) * (y_.middleCols(col, n) - batch.targets.middleCols(col, n));
+    if (batch.weights.size() != 0) dy.array().rowwise() *= batch.weights.head(n).array();
     dy.topRows(F) += dy_fed_back_.leftCols(n);
     grad.wy().noalias() += dy * h_[L - 1].middleCols(col + B, n).transpose();
     add_column_sums(grad.by(), dy);

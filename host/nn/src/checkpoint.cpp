@@ -11,8 +11,8 @@ namespace {
 
 constexpr std::uint32_t kMagic = 0x434E5254u;  // "TRNC"
 // Version 2 added the training noise (input, position, offset), version 3 the turn about the
-// base; older checkpoints were trained without them.
-constexpr std::uint32_t kVersion = 3;
+// base, version 4 the equal weighting of sequences; older checkpoints were trained without them.
+constexpr std::uint32_t kVersion = 4;
 
 void put_shape(ByteWriter& w, const NetShape& s) {
   for (const std::size_t v : {s.inputs, s.outputs, s.fed_back, s.layers, s.units}) w.put<std::uint64_t>(v);
@@ -39,6 +39,7 @@ void save_checkpoint(const TrainingState& s, const std::filesystem::path& path) 
                          c.yaw_spread_rad}) {
     w.put(v);
   }
+  w.put<std::uint8_t>(c.equal_sequences ? 1 : 0);
   w.put(c.seed);
   put_shape(w, s.shape);
   w.put(s.dataset_hash);
@@ -95,6 +96,7 @@ TrainingState load_checkpoint(const std::filesystem::path& path) {
     c.offset_noise = r.get<double>();
   }
   if (version >= 3) c.yaw_spread_rad = r.get<double>();
+  if (version >= 4) c.equal_sequences = r.get<std::uint8_t>() != 0;
   c.seed = r.get<std::uint64_t>();
   s.shape = get_shape(r);
   s.dataset_hash = r.get<std::uint64_t>();

@@ -126,12 +126,14 @@ double Trainer::batch_gradient(const std::vector<const SequenceData*>& clean, fl
   }
   const auto dealt = deal(batch);
   const double values = static_cast<double>(values_of(batch));
+  // The whole mini-batch's mean length, so that its weighted values still add up to `values`.
+  const double reference = c.equal_sequences ? mean_steps(batch) : 0.0;
   run_parallel(shards_.size(), [&](std::size_t k) {
     Shard& shard = *shards_[k];
     shard.gradient.set_zero();
     shard.sse = 0.0;
     if (dealt[k].empty()) return;
-    const Batch<float> b = make_batch<float>(dealt[k]);
+    const Batch<float> b = make_batch<float>(dealt[k], reference);
     shard.sse = static_cast<double>(shard.bptt.forward(state_.parameters, b, feedback));
     shard.bptt.backward(state_.parameters, b, feedback, static_cast<float>(1.0 / values), shard.gradient,
                         state_.config.through_feedback);
@@ -149,6 +151,12 @@ double Trainer::batch_gradient(const std::vector<const SequenceData*>& clean, fl
 
 double Trainer::loss(const Parameters<float>& parameters, const std::vector<SequenceData>& sequences) {
   const auto feedback = static_cast<float>(state_.config.feedback);
+  double reference = 0.0;
+  if (state_.config.equal_sequences) {
+    std::vector<const SequenceData*> all;
+    for (const SequenceData& s : sequences) all.push_back(&s);
+    reference = mean_steps(all);
+  }
   double sse = 0.0;
   std::size_t values = 0;
   for (std::size_t first = 0; first < sequences.size(); first += state_.config.batch_size) {
@@ -161,7 +169,7 @@ double Trainer::loss(const Parameters<float>& parameters, const std::vector<Sequ
       Shard& shard = *shards_[k];
       shard.sse = 0.0;
       if (dealt[k].empty()) return;
-      shard.sse = static_cast<double>(shard.bptt.forward(parameters, make_batch<float>(dealt[k]), feedback));
+      shard.sse = static_cast<double>(shard.bptt.forward(parameters, make_batch<float>(dealt[k], reference), feedback));
     });
     for (const auto& shard : shards_) sse += shard->sse;
     values += values_of(batch);

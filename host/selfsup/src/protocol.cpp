@@ -20,6 +20,7 @@ nn_host::TrainConfig Protocol::train_config(bool fine_tuning, int threads) const
   c.position_noise = position_noise;
   c.offset_noise = offset_noise;
   c.yaw_spread_rad = yaw_spread_rad;
+  c.equal_sequences = fine_tuning && equal_sequences;
   const TrainingLength& length = fine_tuning ? fine_tune : original;
   c.max_epochs = length.max_epochs;
   c.patience = length.patience;

@@ -97,12 +97,19 @@ class Run {
   }
 
   nlohmann::json protocol_json() const {
-    return {{"preset", p_.preset},   {"layers", p_.layers},     {"units", p_.units}, {"batch", p_.batch},
+    nlohmann::json j = {{"preset", p_.preset},   {"layers", p_.layers},     {"units", p_.units}, {"batch", p_.batch},
             {"trials", p_.trials},   {"successes", p_.successes}, {"max_attempts", p_.max_attempts},
             {"seed", p_.seed},       {"positions", p_.positions.size()}, {"times_s", p_.times_s},
             {"masses_kg", p_.masses_kg}, {"input_noise", p_.input_noise},
             {"position_noise", p_.position_noise}, {"offset_noise", p_.offset_noise},
             {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs}};
+    // Settings added since: written only when not their default, so that older runs resume.
+    const Protocol defaults = preset(p_.preset);
+    if (p_.fine_tune_learning_rate != defaults.fine_tune_learning_rate) {
+      j["fine_tune_learning_rate"] = p_.fine_tune_learning_rate;
+    }
+    if (p_.equal_sequences != defaults.equal_sequences) j["equal_sequences"] = p_.equal_sequences;
+    return j;
   }
 
   // A folder made by another format, or with other settings, is refused rather than mixed.

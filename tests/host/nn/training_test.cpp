@@ -111,10 +111,11 @@ TEST_F(SineTask, TheTurnAboutTheBaseIsRefusedForOtherModelsThanTheS2sm) {
 
 TEST_F(SineTask, ResumedRunEndsWhereAnUninterruptedOneEnds) {
   TrainConfig c = small_config();
-  // The checkpoint keeps the noise settings, and the noise of later epochs repeats.
+  // The checkpoint keeps the noise and weighting settings, and the noise of later epochs repeats.
   c.input_noise = 0.05;
   c.position_noise = 0.1;
   c.offset_noise = 0.05;
+  c.equal_sequences = true;
   const NetShape shape = sine::shape(c.layers, c.units);
   Trainer straight(training, validation, fresh_training(c, shape, 0));
   for (int e = 0; e < 6; ++e) straight.run_epoch();
@@ -127,6 +128,7 @@ TEST_F(SineTask, ResumedRunEndsWhereAnUninterruptedOneEnds) {
   }
   Trainer resumed(training, validation, load_checkpoint(path));
   EXPECT_EQ(resumed.state().epoch, 3u);
+  EXPECT_TRUE(resumed.state().config.equal_sequences);
   for (int e = 0; e < 3; ++e) resumed.run_epoch();
   std::filesystem::remove(path);
 

@@ -7,8 +7,9 @@
 // its own errors compound over the sequence: what makes the model robust to the covariate
 // shift of running on its own outputs. Step 0 always takes the recorded response.
 //
-// Loss: the sum of squared errors over all valid target values; backward() scales it (by
-// 1 / values for the MSE of a whole mini-batch split across threads).
+// Loss: the sum of squared errors over all valid target values, each sequence's weighted by
+// the batch's weight for it (batch.hpp; none: all 1); backward() scales it (by 1 / values for
+// the MSE of a whole mini-batch split across threads).
 //
 // Memory, kept between batches: per layer h and c for steps+1 columns of B and the four
 // gates for steps × B, plus the layer-0 inputs and the predictions: about

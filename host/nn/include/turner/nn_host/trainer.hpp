@@ -61,6 +61,11 @@ struct TrainConfig {
   // positions between the demonstrated ones. 0 turns it off; otherwise the trainer needs
   // the normalisation the sequences were made with.
   double yaw_spread_rad = 0.0;
+  // Every sequence's loss counted alike, its squared errors weighted by the inverse of its
+  // length (make_batch), in training and validation. Unweighted, a step is a step and a
+  // 13 s episode outweighs a 4 s one threefold: a dataset of autonomous trials at all speeds
+  // then teaches mostly the slow motion, and its validation loss sees mostly that.
+  bool equal_sequences = false;
   std::uint64_t seed = 1;
   std::size_t threads = 2;
 };

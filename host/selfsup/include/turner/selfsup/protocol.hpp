@@ -62,6 +62,9 @@ struct Protocol {
   // (the middle column 54 and 57 of 66), 0.12 rad 75.3 %, 0.08 rad 59.6 %, 0.20 rad 58.1 %,
   // none 51.0 % (the middle column 3 of 66).
   double yaw_spread_rad = 0.16;
+  // Every training sequence's loss counted alike whatever its length (nn_host::TrainConfig::
+  // equal_sequences), in the fine-tunings.
+  bool equal_sequences = false;
   bool float_comparison = true;
   bool ablation = true;
   bool untrained_objects = true;
