@@ -30,6 +30,7 @@ struct Options {
   std::optional<std::size_t> fine_tune_epochs;
   std::optional<double> fine_tune_rate;
   std::optional<bool> equal_sequences;
+  std::optional<bool> fine_tune_augmentation;
   bool report_only = false;
 };
 
@@ -58,6 +59,7 @@ void run(const Options& o) {
   if (o.fine_tune_epochs) s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
   if (o.fine_tune_rate) s.protocol.fine_tune_learning_rate = *o.fine_tune_rate;
   if (o.equal_sequences) s.protocol.equal_sequences = *o.equal_sequences;
+  if (o.fine_tune_augmentation) s.protocol.fine_tune_position_augmentation = *o.fine_tune_augmentation;
   s.threads = o.threads;
   s.shard = parse_shard(o.shard);
   s.demos = o.demos;
@@ -195,6 +197,9 @@ void add_selfsup_commands(CLI::App& app) {
   cmd->add_option("--equal-sequences", o->equal_sequences,
                   "fine-tuning: every sequence's loss counts alike, whatever its length (true/false; default: the "
                   "preset's)");
+  cmd->add_option("--fine-tune-augmentation", o->fine_tune_augmentation,
+                  "fine-tuning: keep the position offset and the turn about the base (true/false; default: the "
+                  "preset's, false)");
   cmd->add_flag("--report-only", o->report_only, "only rewrite the report from what the run folder holds");
   cmd->callback([o] { run(*o); });
 

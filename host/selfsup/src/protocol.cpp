@@ -21,6 +21,10 @@ nn_host::TrainConfig Protocol::train_config(bool fine_tuning, int threads) const
   c.offset_noise = offset_noise;
   c.yaw_spread_rad = yaw_spread_rad;
   c.equal_sequences = fine_tuning && equal_sequences;
+  if (fine_tuning && !fine_tune_position_augmentation) {
+    c.position_noise = 0.0;
+    c.yaw_spread_rad = 0.0;
+  }
   const TrainingLength& length = fine_tuning ? fine_tune : original;
   c.max_epochs = length.max_epochs;
   c.patience = length.patience;

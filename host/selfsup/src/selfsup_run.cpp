@@ -103,12 +103,13 @@ class Run {
             {"masses_kg", p_.masses_kg}, {"input_noise", p_.input_noise},
             {"position_noise", p_.position_noise}, {"offset_noise", p_.offset_noise},
             {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs}};
-    // Settings added since: written only when not their default, so that older runs resume.
-    const Protocol defaults = preset(p_.preset);
-    if (p_.fine_tune_learning_rate != defaults.fine_tune_learning_rate) {
-      j["fine_tune_learning_rate"] = p_.fine_tune_learning_rate;
-    }
-    if (p_.equal_sequences != defaults.equal_sequences) j["equal_sequences"] = p_.equal_sequences;
+    // Runs made before these settings fine-tuned at 1e-3 with the position augmentation:
+    // written always, so that such a run is refused rather than continued with another method.
+    j["fine_tune_learning_rate"] = p_.fine_tune_learning_rate;
+    j["fine_tune_position_augmentation"] = p_.fine_tune_position_augmentation;
+    // Added later with the earlier behaviour as its default: written only when set, so that
+    // runs made before it still resume.
+    if (p_.equal_sequences) j["equal_sequences"] = true;
     return j;
   }
 

@@ -48,6 +48,23 @@ fs::path fresh_folder(const char* name) {
   return f;
 }
 
+// The position offset and the turn about the base train the original model; the fine-tunings
+// on the grid's own successes go without them unless asked; the other noise stays in both.
+TEST(SelfsupProtocol, FineTuningsLeaveOutThePositionAugmentationByDefault) {
+  selfsup::Protocol p = selfsup::preset("embedded");
+  const nn_host::TrainConfig original = p.train_config(false, 2);
+  EXPECT_GT(original.position_noise, 0.0);
+  EXPECT_GT(original.yaw_spread_rad, 0.0);
+  const nn_host::TrainConfig fine = p.train_config(true, 2);
+  EXPECT_EQ(fine.position_noise, 0.0);
+  EXPECT_EQ(fine.yaw_spread_rad, 0.0);
+  EXPECT_EQ(fine.input_noise, original.input_noise);
+  EXPECT_EQ(fine.offset_noise, original.offset_noise);
+  p.fine_tune_position_augmentation = true;
+  EXPECT_EQ(p.train_config(true, 2).position_noise, original.position_noise);
+  EXPECT_EQ(p.train_config(true, 2).yaw_spread_rad, original.yaw_spread_rad);
+}
+
 TEST(SelfsupGrid, PlacementsDependOnPatternAndAttemptOnly) {
   const selfsup::Pattern p{sil::GridPosition::center, 5.0, sil::object_spec(sil::ObjectKind::pancake, 0.09)};
   const auto a = selfsup::to_spec(selfsup::plan_trial("eval-original", p, 2), 1);
@@ -114,6 +131,9 @@ TEST(SelfsupRun, RunsEveryStageResumesWithoutRecomputingAndRefusesOtherFolders) 
   selfsup::RunSettings other = s;
   other.protocol.units = 32;
   Captured c;
+  EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
+  other = s;
+  other.protocol.fine_tune_position_augmentation = true;
   EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
   std::ofstream(run / "run.json") << R"({"format": "turner-selfsup", "format_version": 99})";
   try {

@@ -42,7 +42,11 @@ struct Protocol {
   TrainingLength original{120, 30};
   TrainingLength fine_tune{6, 3};
   double learning_rate = 3e-3;
-  double fine_tune_learning_rate = 1e-3;
+  // A fine-tuning starts from a model that already does the task; at 1e-3 round 2 (on
+  // runs/selfsup-v9's data, without the position augmentation) reached its best validation
+  // loss after 1 of its epochs (1.22e-3) and kept round 1's timing (mean |t_f − T| 0.22 s);
+  // at 3e-4 its loss fell through all 6 (1.18e-3) and the timing error to 0.13 s.
+  double fine_tune_learning_rate = 3e-4;
   // Noise on the training inputs (nn_host::TrainConfig, normalised units): white noise on the
   // follower response, an offset per sequence on it, and an offset per sequence on the
   // position commands. Without them the model learns to continue the trend of its input: in
@@ -62,6 +66,13 @@ struct Protocol {
   // (the middle column 54 and 57 of 66), 0.12 rad 75.3 %, 0.08 rad 59.6 %, 0.20 rad 58.1 %,
   // none 51.0 % (the middle column 3 of 66).
   double yaw_spread_rad = 0.16;
+  // Whether the fine-tunings keep the position offset and the turn about the base. Both stand
+  // in for positions the demonstrations lack; a round's data holds autonomous successes at
+  // every grid position, and there they blend one position's path with its neighbours'. On
+  // runs/selfsup-v9's data, round 2 with them: 77.6 %, the left column at T = 4–6 s 0 of 36
+  // (left, lower left; round 1 33), the pancake missed beside its edge; without them 88.2 %
+  // (left column 36 of 36).
+  bool fine_tune_position_augmentation = false;
   // Every training sequence's loss counted alike whatever its length (nn_host::TrainConfig::
   // equal_sequences), in the fine-tunings.
   bool equal_sequences = false;
