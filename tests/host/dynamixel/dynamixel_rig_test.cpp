@@ -158,6 +158,29 @@ TEST(DynamixelRig, ASilentServoPutsTheFirmwareInSafeWithin10ms) {
   EXPECT_EQ(s.joint_fault.servo_id, 5);
 }
 
+// A busy host can make the other bus miss the very period in which the silence reaches SAFE:
+// the status names the servo whose silence put the firmware there, not the one-period miss.
+TEST(DynamixelRig, TheLongerSilenceIsNamedWhenTheOtherBusMissesThePeriodOfSafe) {
+  sil::SilSession session(sil::object_spec(sil::ObjectKind::pancake, 0.03), false);
+  Device d(session);
+  for (int k = 0; k < 100; ++k) d.tick();
+  d.rig.servos(hal::Arm::follower).set_silent(joint(4), true);
+  for (std::uint32_t k = 1; k < firmware::kSilentTicksToSafe; ++k) d.tick();
+  ASSERT_EQ(d.app->mode(), wire::Mode::idle);
+  d.rig.servos(hal::Arm::leader).set_silent(joint(1), true);
+  d.tick();
+  ASSERT_EQ(d.app->mode(), wire::Mode::safe);
+  wire::Status s = d.status();
+  EXPECT_EQ(s.safe_reason, wire::SafeReason::joints_silent);
+  EXPECT_EQ(s.joint_fault.arm, 1) << "the leader's one missed period was named instead";
+  EXPECT_EQ(s.joint_fault.joint, 4);
+  d.rig.servos(hal::Arm::leader).set_silent(joint(1), false);
+  d.tick();
+  s = d.status();
+  EXPECT_EQ(s.joint_fault.arm, 1);
+  EXPECT_EQ(s.joint_fault.joint, 4);
+}
+
 TEST(DynamixelRig, ALateServoPutsTheFirmwareInSafeWithin10ms) {
   sil::SilSession session(sil::object_spec(sil::ObjectKind::pancake, 0.03), false);
   Device d(session);

@@ -68,10 +68,10 @@ struct Protocol {
   double yaw_spread_rad = 0.16;
   // Whether the fine-tunings keep the position offset and the turn about the base. Both stand
   // in for positions the demonstrations lack; a round's data holds autonomous successes at
-  // every grid position, and there they blend one position's path with its neighbours'. On
-  // runs/selfsup-v9's data, round 2 with them: 77.6 %, the left column at T = 4–6 s 0 of 36
-  // (left, lower left; round 1 33), the pancake missed beside its edge; without them 88.2 %
-  // (left column 36 of 36).
+  // every grid position, and there they blend one position's path with its neighbours'.
+  // Round 2 with them (runs/selfsup-v7): 77.6 %, the left column at T = 4–6 s 0 of 36 (left,
+  // lower left; round 1 33), the pancake missed beside its edge; retrained without them on the
+  // same data (runs/selfsup-v9): 88.2 %, the left column 36 of 36.
   bool fine_tune_position_augmentation = false;
   // Every training sequence's loss counted alike whatever its length (nn_host::TrainConfig::
   // equal_sequences), in the fine-tunings.

@@ -23,6 +23,7 @@
 // Memory: about 300 bytes an arm; no call allocates.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 
 #include "turner/hal/byte_link.hpp"
@@ -120,6 +121,7 @@ class ArmServos {
   bool read_angles(PerJoint<float>& angle) {
     deadline_passed_ = true;
     if (!complete()) {
+      if (periods_missing_ < UINT32_MAX) ++periods_missing_;
       for (std::size_t i = 0; i < kJointCount; ++i) {
         if ((answered_ & (1u << i)) != 0) continue;
         // A servo whose last reply came late is still late, not silent.
@@ -130,6 +132,7 @@ class ArmServos {
       }
       return false;
     }
+    periods_missing_ = 0;
     if (fault_.kind == wire::JointFaultKind::silent || fault_.kind == wire::JointFaultKind::late ||
         fault_.kind == wire::JointFaultKind::bad_reply) {
       fault_.kind = wire::JointFaultKind::none;
@@ -154,6 +157,11 @@ class ArmServos {
   }
 
   [[nodiscard]] const wire::JointFault& fault() const { return fault_; }
+  // Whether the fault stays until clear_fault() (a hardware or instruction error, a servo the
+  // setup refused), rather than passing once a period is whole.
+  [[nodiscard]] bool fault_latched() const { return latches(fault_.kind); }
+  // Periods in a row whose angles were not whole, 0 once one is: how long a silence has lasted.
+  [[nodiscard]] std::uint32_t periods_missing() const { return periods_missing_; }
   void clear_fault() {
     const std::uint8_t arm = fault_.arm;
     fault_ = wire::JointFault{};
@@ -277,13 +285,14 @@ class ArmServos {
     }
   }
 
+  static bool latches(wire::JointFaultKind kind) {
+    return kind == wire::JointFaultKind::hardware_error || kind == wire::JointFaultKind::instruction_error ||
+           kind == wire::JointFaultKind::wrong_model || kind == wire::JointFaultKind::setup_refused;
+  }
+
   // Keeps the first of the serious faults; silent and late only replace each other.
   void report(wire::JointFaultKind kind, std::size_t joint_index, std::uint8_t code) {
-    const bool latched = fault_.kind == wire::JointFaultKind::hardware_error ||
-                         fault_.kind == wire::JointFaultKind::instruction_error ||
-                         fault_.kind == wire::JointFaultKind::wrong_model ||
-                         fault_.kind == wire::JointFaultKind::setup_refused;
-    if (latched) return;
+    if (latches(fault_.kind)) return;
     fault_.kind = kind;
     fault_.joint = static_cast<std::uint8_t>(joint_index + 1);
     fault_.servo_id = config_.joints[joint_index].id;
@@ -323,6 +332,7 @@ class ArmServos {
   std::uint32_t sent_us_ = 0;
 
   std::uint32_t answered_ = 0;
+  std::uint32_t periods_missing_ = 0;
   bool deadline_passed_ = false;
   std::uint32_t bad_this_period_ = 0;
   std::uint32_t requested_us_ = 0;

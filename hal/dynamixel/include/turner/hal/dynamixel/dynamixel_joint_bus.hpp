@@ -39,9 +39,17 @@ class DynamixelJointBus {
   bool read_angles(Arm arm, PerJoint<float>& angle) { return servos(arm).read_angles(angle); }
   bool write_torques(Arm arm, const PerJoint<float>& torque) { return servos(arm).write_torques(torque); }
 
-  // The leader's fault if it has one, else the follower's.
+  // The one fault the status names. Of two, a fault that stays before one that passes, and
+  // of two that pass the longer silence (the leader's on a tie): under load one bus can miss a
+  // period's deadline while a servo on the other has been silent for many, and the SAFE
+  // this puts the firmware in is that servo's.
   [[nodiscard]] const wire::JointFault& fault() const {
-    return leader_.fault().kind != wire::JointFaultKind::none ? leader_.fault() : follower_.fault();
+    const wire::JointFault& l = leader_.fault();
+    const wire::JointFault& f = follower_.fault();
+    if (l.kind == wire::JointFaultKind::none) return f;
+    if (f.kind == wire::JointFaultKind::none) return l;
+    if (leader_.fault_latched() != follower_.fault_latched()) return leader_.fault_latched() ? l : f;
+    return follower_.periods_missing() > leader_.periods_missing() ? f : l;
   }
   void clear_fault() {
     leader_.clear_fault();
