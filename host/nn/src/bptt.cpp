@@ -1,5 +1,7 @@
 #include "turner/nn_host/bptt.hpp"
 
+#include "turner/nn_host/weight_product.hpp"
+
 namespace turner::nn_host {
 namespace {
 
@@ -63,11 +65,11 @@ S Bptt<S>::forward(const Parameters<S>& p, const Batch<S>& batch, S feedback) {
     for (std::size_t l = 0; l < L; ++l) {
       auto z = z_.leftCols(n);
       if (l == 0) {
-        z.noalias() = p.wx(l) * x0_.middleCols(col, n);
+        weight_product(p.wx(l), x0_.middleCols(col, n), z, false);
       } else {
-        z.noalias() = p.wx(l) * h_[l - 1].middleCols(col + B, n);
+        weight_product(p.wx(l), h_[l - 1].middleCols(col + B, n), z, false);
       }
-      z.noalias() += p.wh(l) * h_[l].middleCols(col, n);
+      weight_product(p.wh(l), h_[l].middleCols(col, n), z, true);
       z.colwise() += p.b(l);
       auto g = gates_[l].middleCols(col, n);
       g.topRows(2 * H) = z.topRows(2 * H).array().logistic();  // i, f
@@ -96,7 +98,11 @@ void Bptt<S>::backward(const Parameters<S>& p, const Batch<S>& batch, S feedback
   dh_next_.resize(L);
   dc_next_.resize(L);
   dz_.resize(L);
+  wh_t_.resize(L);
+  wx_t_.resize(L);
   for (std::size_t l = 0; l < L; ++l) {
+    wh_t_[l] = p.wh(l).transpose();
+    if (l > 0) wx_t_[l] = p.wx(l).transpose();
     dh_next_[l].setZero(H, B);
     dc_next_[l].setZero(H, B);
     dz_[l].setZero(4 * H, idx(kChunkSteps) * B);
@@ -142,9 +148,9 @@ void Bptt<S>::backward(const Parameters<S>& p, const Batch<S>& batch, S feedback
       dz.middleRows(2 * H, H).array() = dc * i * (S(1) - gg.square());
       dz.bottomRows(H).array() = dh.array() * tc * o * (S(1) - o);
       dc_next_[l].leftCols(n).array() = dc * f;
-      dh_next_[l].leftCols(n).noalias() = p.wh(l).transpose() * dz;
+      transposed_weight_product(p.wh(l), wh_t_[l], dz, dh_next_[l].leftCols(n), false);
       if (l > 0) {
-        dh.noalias() = p.wx(l).transpose() * dz;
+        transposed_weight_product(p.wx(l), wx_t_[l], dz, dh, false);
       } else if (t > 0 && feedback != S(0) && through_feedback) {
         auto dx = dx_.leftCols(n);
         dx.noalias() = p.wx(0).transpose() * dz;

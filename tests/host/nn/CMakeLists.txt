@@ -5,6 +5,7 @@ add_executable(turner-tests-nn
   model_blob_test.cpp
   training_test.cpp
   base_yaw_rotation_test.cpp
+  weight_product_test.cpp
 )
 target_link_libraries(turner-tests-nn PRIVATE turner_nn_host GTest::gtest_main)
 turner_host_code(turner-tests-nn)

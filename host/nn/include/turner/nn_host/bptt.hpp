@@ -62,6 +62,9 @@ class Bptt {
   std::vector<Matrix> dh_next_, dc_next_;  // per layer: gradient from step t+1, H × B
   std::vector<Matrix> dz_;                 // per layer: pre-activation gradients of a chunk of steps
   Matrix dy_, dy_fed_back_, dh_, dx_, tanh_c_, dc_;
+  // Column-major copies of each layer's W_hᵀ and W_xᵀ (from layer 1), made once per backward
+  // pass, so that the products of every step read them in place (weight_product.hpp).
+  std::vector<Matrix> wh_t_, wx_t_;
 };
 
 }  // namespace turner::nn_host
