@@ -28,6 +28,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<double> input_noise, position_noise, offset_noise, yaw_spread;
   std::optional<std::size_t> fine_tune_epochs;
+  std::optional<std::size_t> round2_epochs;
   std::optional<double> fine_tune_rate;
   std::optional<bool> equal_sequences;
   std::optional<bool> fine_tune_augmentation;
@@ -56,7 +57,11 @@ void run(const Options& o) {
   if (o.position_noise) s.protocol.position_noise = *o.position_noise;
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
   if (o.yaw_spread) s.protocol.yaw_spread_rad = *o.yaw_spread;
-  if (o.fine_tune_epochs) s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
+  if (o.fine_tune_epochs) {
+    s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
+    s.protocol.round2_fine_tune = s.protocol.fine_tune;
+  }
+  if (o.round2_epochs) s.protocol.round2_fine_tune = {*o.round2_epochs, std::max<std::size_t>(1, *o.round2_epochs / 2)};
   if (o.fine_tune_rate) s.protocol.fine_tune_learning_rate = *o.fine_tune_rate;
   if (o.equal_sequences) s.protocol.equal_sequences = *o.equal_sequences;
   if (o.fine_tune_augmentation) s.protocol.fine_tune_position_augmentation = *o.fine_tune_augmentation;
@@ -190,7 +195,10 @@ void add_selfsup_commands(CLI::App& app) {
                   "(default: the preset's; 0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fine-tune-epochs", o->fine_tune_epochs,
-                  "epochs of each fine-tuning (default: the preset's; patience half of it)")
+                  "epochs of every fine-tuning, round 2's included (default: the preset's; patience half of it)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--round2-epochs", o->round2_epochs,
+                  "epochs of round 2's fine-tuning (default: the preset's, 12 for embedded; patience half of it)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--fine-tune-rate", o->fine_tune_rate, "Adam's learning rate in each fine-tuning (default: the preset's)")
       ->check(CLI::PositiveNumber);

@@ -10,7 +10,8 @@ std::vector<sil::ObjectSpec> Protocol::pancakes() const {
   return out;
 }
 
-nn_host::TrainConfig Protocol::train_config(bool fine_tuning, int threads) const {
+nn_host::TrainConfig Protocol::train_config(Training training, int threads) const {
+  const bool fine_tuning = training != Training::original;
   nn_host::TrainConfig c;
   c.layers = layers;
   c.units = units;
@@ -25,7 +26,8 @@ nn_host::TrainConfig Protocol::train_config(bool fine_tuning, int threads) const
     c.position_noise = 0.0;
     c.yaw_spread_rad = 0.0;
   }
-  const TrainingLength& length = fine_tuning ? fine_tune : original;
+  const TrainingLength& length =
+      training == Training::original ? original : training == Training::round2 ? round2_fine_tune : fine_tune;
   c.max_epochs = length.max_epochs;
   c.patience = length.patience;
   // A fine-tuned model already relies on its own predictions: no warm-up from teacher forcing.
@@ -48,6 +50,7 @@ Protocol preset(const std::string& name) {
     p.batch = 100;
     p.original = {8000, 500};
     p.fine_tune = {25000, 500};
+    p.round2_fine_tune = p.fine_tune;
     return p;
   }
   if (name == "quick") {
@@ -59,6 +62,7 @@ Protocol preset(const std::string& name) {
     p.max_attempts = 3;
     p.original = {40, 10};
     p.fine_tune = {3, 2};
+    p.round2_fine_tune = p.fine_tune;
     p.untrained_trials = 1;
     return p;
   }

@@ -54,7 +54,7 @@ class Run {
 
     nn_host::DemonstrationSplit d2 = d1;
     add_round(d2, round2, p_.training_share[1], nn_host::TimeLabel::measured);
-    const Model m2 = train("round2", d2, &m1);
+    const Model m2 = train("round2", d2, &m1, Training::round2);
     evaluate("eval-round2", m2, p_.pancakes(), p_.trials);
     if (p_.float_comparison) evaluate("eval-round2-float", m2, p_.pancakes(), p_.trials, sil::InferencePath::float32);
 
@@ -102,7 +102,8 @@ class Run {
             {"seed", p_.seed},       {"positions", p_.positions.size()}, {"times_s", p_.times_s},
             {"masses_kg", p_.masses_kg}, {"input_noise", p_.input_noise},
             {"position_noise", p_.position_noise}, {"offset_noise", p_.offset_noise},
-            {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs}};
+            {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs},
+            {"round2_fine_tune_epochs", p_.round2_fine_tune.max_epochs}};
     // Runs made before these settings fine-tuned at 1e-3 with the position augmentation:
     // written always, so that such a run is refused rather than continued with another method.
     j["fine_tune_learning_rate"] = p_.fine_tune_learning_rate;
@@ -195,7 +196,8 @@ class Run {
     if (without_time > 0) note(fmt::format("{} successes without a measured t_f left out (no label)", without_time));
   }
 
-  Model train(const std::string& name, const nn_host::DemonstrationSplit& split, const Model* from) {
+  Model train(const std::string& name, const nn_host::DemonstrationSplit& split, const Model* from,
+              Training training = Training::fine_tune) {
     const fs::path folder = s_.folder / "models" / name;
     Model m{name, {}, {}};
     const fs::path fixed = folder / "model-int8.tmb";
@@ -206,7 +208,7 @@ class Run {
     }
     nn_host::RunOptions o;
     o.folder = folder;
-    o.config = p_.train_config(from != nullptr, s_.threads);
+    o.config = p_.train_config(from != nullptr ? training : Training::original, s_.threads);
     o.resume = fs::exists(folder / nn_host::kCheckpointFile);
     std::optional<nn_host::MinMax> keep;
     if (from != nullptr) {

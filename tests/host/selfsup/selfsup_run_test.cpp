@@ -23,6 +23,7 @@ selfsup::Protocol tiny() {
   p.units = 16;
   p.original = {2, 2};
   p.fine_tune = {1, 1};
+  p.round2_fine_tune = {1, 1};
   return p;
 }
 
@@ -52,17 +53,32 @@ fs::path fresh_folder(const char* name) {
 // on the grid's own successes go without them unless asked; the other noise stays in both.
 TEST(SelfsupProtocol, FineTuningsLeaveOutThePositionAugmentationByDefault) {
   selfsup::Protocol p = selfsup::preset("embedded");
-  const nn_host::TrainConfig original = p.train_config(false, 2);
+  const nn_host::TrainConfig original = p.train_config(selfsup::Training::original, 2);
   EXPECT_GT(original.position_noise, 0.0);
   EXPECT_GT(original.yaw_spread_rad, 0.0);
-  const nn_host::TrainConfig fine = p.train_config(true, 2);
+  const nn_host::TrainConfig fine = p.train_config(selfsup::Training::fine_tune, 2);
   EXPECT_EQ(fine.position_noise, 0.0);
   EXPECT_EQ(fine.yaw_spread_rad, 0.0);
   EXPECT_EQ(fine.input_noise, original.input_noise);
   EXPECT_EQ(fine.offset_noise, original.offset_noise);
   p.fine_tune_position_augmentation = true;
-  EXPECT_EQ(p.train_config(true, 2).position_noise, original.position_noise);
-  EXPECT_EQ(p.train_config(true, 2).yaw_spread_rad, original.yaw_spread_rad);
+  EXPECT_EQ(p.train_config(selfsup::Training::fine_tune, 2).position_noise, original.position_noise);
+  EXPECT_EQ(p.train_config(selfsup::Training::fine_tune, 2).yaw_spread_rad, original.yaw_spread_rad);
+}
+
+// Round 2's fine-tuning has its own length (12 epochs in the embedded preset), the other
+// fine-tunings theirs; both go without the position augmentation at the fine-tuning rate.
+TEST(SelfsupProtocol, RoundTwoFineTunesForItsOwnLength) {
+  const selfsup::Protocol p = selfsup::preset("embedded");
+  const nn_host::TrainConfig round1 = p.train_config(selfsup::Training::fine_tune, 2);
+  const nn_host::TrainConfig round2 = p.train_config(selfsup::Training::round2, 2);
+  EXPECT_EQ(round1.max_epochs, 6u);
+  EXPECT_EQ(round2.max_epochs, 12u);
+  EXPECT_EQ(round2.patience, 6u);
+  EXPECT_EQ(round2.learning_rate, round1.learning_rate);
+  EXPECT_EQ(round2.position_noise, 0.0);
+  EXPECT_EQ(round2.feedback_warmup_epochs, 0u);
+  EXPECT_EQ(p.train_config(selfsup::Training::original, 2).max_epochs, 120u);
 }
 
 TEST(SelfsupGrid, PlacementsDependOnPatternAndAttemptOnly) {
@@ -134,6 +150,9 @@ TEST(SelfsupRun, RunsEveryStageResumesWithoutRecomputingAndRefusesOtherFolders) 
   EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
   other = s;
   other.protocol.fine_tune_position_augmentation = true;
+  EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
+  other = s;
+  other.protocol.round2_fine_tune = {2, 1};
   EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
   std::ofstream(run / "run.json") << R"({"format": "turner-selfsup", "format_version": 99})";
   try {

@@ -16,6 +16,10 @@
 
 namespace turner::selfsup {
 
+// Which of the run's trainings: the original model's from the demonstrations, round 2's
+// fine-tuning, or another fine-tuning (round 1, its ablation, the untrained objects).
+enum class Training : std::uint8_t { original, fine_tune, round2 };
+
 struct TrainingLength {
   std::size_t max_epochs;
   std::size_t patience;
@@ -41,6 +45,13 @@ struct Protocol {
   std::size_t batch = 25;
   TrainingLength original{120, 30};
   TrainingLength fine_tune{6, 3};
+  // Round 2's fine-tuning, on about twice round 1's data. On runs/selfsup-v10's round-2 data
+  // its validation loss still fell at the 6th epoch (1.134e-3) and at the 12th (1.096e-3);
+  // retrained 12 epochs, round 2 succeeded in 88.2 % instead of 85.5 %, its mean |t_f − T|
+  // 0.09 s instead of 0.15 s. Round 1's loss also still falls at its 6th epoch, but 12 for
+  // round 1 and its ablation as well would take the run past 45 minutes on 2 cores; round 2's
+  // model is the one the run ends on and the untrained objects start from.
+  TrainingLength round2_fine_tune{12, 6};
   double learning_rate = 3e-3;
   // A fine-tuning starts from a model that already does the task; at 1e-3 round 2 (on
   // runs/selfsup-v9's data, without the position augmentation) reached its best validation
@@ -83,7 +94,7 @@ struct Protocol {
   std::uint64_t seed = 1;
 
   [[nodiscard]] std::vector<sil::ObjectSpec> pancakes() const;
-  [[nodiscard]] nn_host::TrainConfig train_config(bool fine_tuning, int threads) const;
+  [[nodiscard]] nn_host::TrainConfig train_config(Training training, int threads) const;
 };
 
 // Throws std::invalid_argument naming the presets for an unknown one.
