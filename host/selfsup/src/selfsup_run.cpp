@@ -42,13 +42,13 @@ class Run {
     const nn_host::DemonstrationSplit human = load_demos(demos, nn_host::TimeLabel::measured);
     const nn_host::DemonstrationSplit human_commanded = load_demos(demos, nn_host::TimeLabel::commanded);
 
-    const Model original = train("original", human, nullptr);
+    const Model original = train("original", human, nullptr, Training::original);
     const StageResults eval0 = evaluate("eval-original", original, p_.pancakes(), p_.trials);
     const std::vector<TrialRecord> round1 = collect("collect-round1", original, eval0, p_.pancakes());
 
     nn_host::DemonstrationSplit d1 = human;
     add_round(d1, round1, p_.training_share[0], nn_host::TimeLabel::measured);
-    const Model m1 = train("round1", d1, &original);
+    const Model m1 = train("round1", d1, &original, Training::fine_tune);
     const StageResults eval1 = evaluate("eval-round1", m1, p_.pancakes(), p_.trials);
     const std::vector<TrialRecord> round2 = collect("collect-round2", m1, eval1, p_.pancakes());
 
@@ -61,7 +61,7 @@ class Run {
     if (p_.ablation) {
       nn_host::DemonstrationSplit a1 = human_commanded;
       add_round(a1, round1, p_.training_share[0], nn_host::TimeLabel::commanded);
-      const Model ablation = train("ablation1", a1, &original);
+      const Model ablation = train("ablation1", a1, &original, Training::fine_tune);
       evaluate("eval-ablation1", ablation, p_.pancakes(), p_.trials);
     }
 
@@ -79,7 +79,7 @@ class Run {
                            only.training.size(), only.validation.size()));
           continue;
         }
-        const Model fine = train(name, only, &m2);
+        const Model fine = train(name, only, &m2, Training::fine_tune);
         evaluate("eval-" + name + "-after", fine, object, p_.untrained_trials);
       }
     }
@@ -196,8 +196,8 @@ class Run {
     if (without_time > 0) note(fmt::format("{} successes without a measured t_f left out (no label)", without_time));
   }
 
-  Model train(const std::string& name, const nn_host::DemonstrationSplit& split, const Model* from,
-              Training training = Training::fine_tune) {
+  // from: the model a fine-tuning starts from (nullptr for the original model).
+  Model train(const std::string& name, const nn_host::DemonstrationSplit& split, const Model* from, Training training) {
     const fs::path folder = s_.folder / "models" / name;
     Model m{name, {}, {}};
     const fs::path fixed = folder / "model-int8.tmb";
@@ -208,7 +208,7 @@ class Run {
     }
     nn_host::RunOptions o;
     o.folder = folder;
-    o.config = p_.train_config(from != nullptr ? training : Training::original, s_.threads);
+    o.config = p_.train_config(training, s_.threads);
     o.resume = fs::exists(folder / nn_host::kCheckpointFile);
     std::optional<nn_host::MinMax> keep;
     if (from != nullptr) {
