@@ -7,6 +7,8 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "turner/dataset/episode_file.hpp"
 #include "turner/nn_host/byte_io.hpp"
@@ -21,6 +23,24 @@
 
 namespace turner::selfsup {
 namespace {
+
+// "name: folder's value → this run's" for each setting that differs, "absent" where one side
+// lacks it: which option to give, without comparing two whole lists by eye.
+std::string setting_differences(const nlohmann::json& folder, const nlohmann::json& now) {
+  std::string out;
+  auto value = [](const nlohmann::json& j, const std::string& key) { return j.contains(key) ? j[key].dump() : "absent"; };
+  std::vector<std::string> keys;
+  for (const auto& [key, v] : folder.items()) keys.push_back(key);
+  for (const auto& [key, v] : now.items()) {
+    if (!folder.contains(key)) keys.push_back(key);
+  }
+  for (const std::string& key : keys) {
+    const std::string a = value(folder, key), b = value(now, key);
+    if (a == b) continue;
+    out += (out.empty() ? "" : "; ") + key + ": " + a + " in the folder, " + b + " now";
+  }
+  return out;
+}
 
 namespace fs = std::filesystem;
 
@@ -136,9 +156,9 @@ class Run {
                                              kRunFormatVersion));
       }
       if (theirs["protocol"] != mine["protocol"]) {
-        throw std::runtime_error(fmt::format("{} was made with other settings ({}), not these ({}): resume it with "
-                                             "the same options, or choose another --out",
-                                             file.string(), theirs["protocol"].dump(), mine["protocol"].dump()));
+        throw std::runtime_error(fmt::format("{} was made with other settings ({}): resume it with the same options, "
+                                             "or choose another --out",
+                                             file.string(), setting_differences(theirs["protocol"], mine["protocol"])));
       }
       return;
     }

@@ -153,7 +153,15 @@ TEST(SelfsupRun, RunsEveryStageResumesWithoutRecomputingAndRefusesOtherFolders) 
   EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
   other = s;
   other.protocol.round2_fine_tune = {2, 1};
-  EXPECT_THROW(selfsup::run_selfsup(other, c.events()), std::runtime_error);
+  try {
+    selfsup::run_selfsup(other, c.events());
+    FAIL() << "a run folder of another round-2 length was accepted";
+  } catch (const std::runtime_error& e) {
+    // The message names the setting that differs, and only that one.
+    EXPECT_NE(std::string(e.what()).find("round2_fine_tune_epochs: 1 in the folder, 2 now"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("units"), std::string::npos) << e.what();
+  }
   std::ofstream(run / "run.json") << R"({"format": "turner-selfsup", "format_version": 99})";
   try {
     selfsup::run_selfsup(s, c.events());
