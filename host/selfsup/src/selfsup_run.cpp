@@ -24,8 +24,8 @@
 namespace turner::selfsup {
 namespace {
 
-// "name: folder's value → this run's" for each setting that differs, "absent" where one side
-// lacks it: which option to give, without comparing two whole lists by eye.
+// "name: A in the folder, B now" for each setting that differs ("absent" where one side lacks
+// it): which option to give, without comparing two whole lists by eye.
 std::string setting_differences(const nlohmann::json& folder, const nlohmann::json& now) {
   std::string out;
   auto value = [](const nlohmann::json& j, const std::string& key) { return j.contains(key) ? j[key].dump() : "absent"; };
