@@ -57,11 +57,10 @@ void run(const Options& o) {
   if (o.position_noise) s.protocol.position_noise = *o.position_noise;
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
   if (o.yaw_spread) s.protocol.yaw_spread_rad = *o.yaw_spread;
-  if (o.fine_tune_epochs) {
-    s.protocol.fine_tune = {*o.fine_tune_epochs, std::max<std::size_t>(1, *o.fine_tune_epochs / 2)};
-    s.protocol.round2_fine_tune = s.protocol.fine_tune;
-  }
-  if (o.round2_epochs) s.protocol.round2_fine_tune = {*o.round2_epochs, std::max<std::size_t>(1, *o.round2_epochs / 2)};
+  // An epoch count from the command line: patience half of it.
+  const auto length = [](std::size_t epochs) { return selfsup::TrainingLength{epochs, std::max<std::size_t>(1, epochs / 2)}; };
+  if (o.fine_tune_epochs) s.protocol.fine_tune = s.protocol.round2_fine_tune = length(*o.fine_tune_epochs);
+  if (o.round2_epochs) s.protocol.round2_fine_tune = length(*o.round2_epochs);
   if (o.fine_tune_rate) s.protocol.fine_tune_learning_rate = *o.fine_tune_rate;
   if (o.equal_sequences) s.protocol.equal_sequences = *o.equal_sequences;
   if (o.fine_tune_augmentation) s.protocol.fine_tune_position_augmentation = *o.fine_tune_augmentation;
