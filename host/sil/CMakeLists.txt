@@ -2,6 +2,7 @@
 add_library(turner_sil STATIC
   src/autonomous_trial.cpp
   src/cameras.cpp
+  src/contact_filter.cpp
   src/demonstration.cpp
   src/demonstration_set.cpp
   src/dynamixel_rig.cpp

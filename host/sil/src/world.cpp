@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "turner/sil/contact_filter.hpp"
 #include "turner/sil/mjcf.hpp"
 
 namespace turner::sil {
@@ -46,6 +47,7 @@ World::World(const ObjectSpec& object)
       data_(mj_makeData(model_)),
       leader_model_(load(leader_mjcf())),
       leader_data_(mj_makeData(leader_model_)) {
+  install_contact_filter();
   for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {
     const int a = static_cast<int>(arm);
     const mjModel* m = model(arm);

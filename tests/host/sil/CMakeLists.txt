@@ -1,5 +1,6 @@
 add_executable(turner-tests-sil
   completion_time_detector_test.cpp
+  contact_filter_test.cpp
   friction_test.cpp
   leader_model_test.cpp
   dataset_test.cpp
