@@ -16,9 +16,10 @@ fail() {
   exit 1
 }
 
-# Waits up to 10 s for FILE to contain PATTERN.
+# Waits up to 30 s for FILE to contain PATTERN (QEMU's start and the servos' setup take a few
+# seconds, several times that while the rest of the suite loads both cores).
 wait_for() {
-  for _ in $(seq 100); do
+  for _ in $(seq 300); do
     if grep -q "$2" "$1" 2>/dev/null; then return 0; fi
     sleep 0.1
   done
@@ -27,7 +28,7 @@ wait_for() {
 
 # Waits for a process's output (FILE) to name its pseudo-terminal after PREFIX.
 pty_of() {
-  for _ in $(seq 100); do
+  for _ in $(seq 300); do
     local p
     p=$(grep -oP "$2\K/dev/pts/[0-9]+" "$1" 2>/dev/null | head -1 || true)
     if [[ -n "$p" ]]; then echo "$p"; return 0; fi

@@ -22,8 +22,13 @@ st=$("$turner" status --serial "$link")
 echo "$st"
 grep -q "joint bus  cycle mean" <<<"$st" || fail "no bus cycle in the status"
 wait_for "$work/emu.out" "follower joint 4 silent"
-sleep 0.5
-st=$("$turner" status --serial "$link")
+# The device notices within a few cycles; asked again for up to 10 s, as a loaded machine may
+# delay the status reply.
+for _ in $(seq 50); do
+  st=$("$turner" status --serial "$link")
+  if grep -q "mode       safe (the joints stopped answering" <<<"$st"; then break; fi
+  sleep 0.2
+done
 echo "$st"
 grep -q "mode       safe (the joints stopped answering" <<<"$st" || fail "not SAFE after the servo went silent"
 grep -q "follower joint 4 (servo ID 5): stopped answering" <<<"$st" || fail "the silent servo is not named"

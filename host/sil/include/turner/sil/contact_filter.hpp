@@ -3,7 +3,8 @@
 // MuJoCo 2.2.2 tests every geom pair of two nearby bodies whose bounding spheres overlap. The
 // hot plate's rim and the tray's lips are long thin boxes, so their spheres cover the whole
 // plate: every step, each of the object's 16 contact geoms went through a capsule–box test
-// against every rim and lip, nearly always to find nothing (40 % of a step's time).
+// against every rim and lip, nearly always to find nothing. MuJoCo's collision stage took
+// 41 µs of a 123 µs step of the world (its own timers, mjcb_time), 15 µs with this filter.
 //
 // The filter installed here keeps MuJoCo's own rules (contype/conaffinity; no contact inside
 // one welded body or with its parent) and also discards a pair whose oriented bounding boxes
