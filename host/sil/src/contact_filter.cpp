@@ -44,17 +44,37 @@ double contact_margin(const mjModel* m, int g1, int g2) {
   return margin + 1e-6;
 }
 
+// How far a geom's bounding box reaches from its centre along the unit direction n: its half
+// extents h along its axes, the columns of its row-major rotation r.
+double reach_along(const double n[3], const double* r, const std::array<double, 3>& h) {
+  double reach = 0.0;
+  for (std::size_t j = 0; j < 3; ++j) reach += std::fabs(n[0] * r[j] + n[1] * r[3 + j] + n[2] * r[6 + j]) * h[j];
+  return reach;
+}
+
+// The distance between two centres along n, t being the vector from one to the other.
+double apart_along(const double n[3], const double t[3]) { return std::fabs(n[0] * t[0] + n[1] * t[1] + n[2] * t[2]); }
+
 // A plane is a half-space: a geom entirely in front of it, by more than the margin, is clear.
 bool in_front_of_plane(const mjModel* m, const mjData* d, int plane, int g) {
   const auto b = half_extents(m, g);
   if (!b) return false;
   const double* rp = d->geom_xmat + 9 * plane;
-  const double* rb = d->geom_xmat + 9 * g;
   const double n[3] = {rp[2], rp[5], rp[8]};
-  double distance = 0.0, reach = 0.0;
+  double distance = 0.0;
   for (int i = 0; i < 3; ++i) distance += n[i] * (d->geom_xpos[3 * g + i] - d->geom_xpos[3 * plane + i]);
-  for (int j = 0; j < 3; ++j) reach += std::fabs(n[0] * rb[j] + n[1] * rb[3 + j] + n[2] * rb[6 + j]) * (*b)[static_cast<std::size_t>(j)];
-  return distance > reach + contact_margin(m, plane, g);
+  return distance > reach_along(n, d->geom_xmat + 9 * g, *b) + contact_margin(m, plane, g);
+}
+
+// Whether the face normals of the first box separate it from the second (a subset of the 15
+// axes of the separating axis test: a pair it keeps may still be apart, one it discards is).
+bool separated_by_faces_of(const double* r1, const std::array<double, 3>& h1, const double* r2,
+                           const std::array<double, 3>& h2, const double t[3], double margin) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double n[3] = {r1[k], r1[3 + k], r1[6 + k]};
+    if (apart_along(n, t) > h1[k] + reach_along(n, r2, h2) + margin) return true;
+  }
+  return false;
 }
 
 int filter(const mjModel* m, mjData* d, int g1, int g2) { return cannot_touch(m, d, g1, g2) ? 1 : 0; }
@@ -68,32 +88,14 @@ bool cannot_touch(const mjModel* m, const mjData* d, int g1, int g2) {
   const auto a = half_extents(m, g1);
   const auto b = half_extents(m, g2);
   if (!a || !b) return false;
-  // geom_xmat is row-major; its columns are the geom's axes in the world.
   const double* ra = d->geom_xmat + 9 * g1;
   const double* rb = d->geom_xmat + 9 * g2;
   double t[3];
   for (int i = 0; i < 3; ++i) t[i] = d->geom_xpos[3 * g2 + i] - d->geom_xpos[3 * g1 + i];
-  // c[i][j] = |axis i of a · axis j of b|.
-  double c[3][3];
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      c[i][j] = std::fabs(ra[i] * rb[j] + ra[3 + i] * rb[3 + j] + ra[6 + i] * rb[6 + j]);
-    }
-  }
   const double margin = contact_margin(m, g1, g2);
-  // Separating axis test on the face normals of both boxes (a subset of the 15 axes, so a
-  // pair it keeps may still be apart; one it discards is).
-  for (int i = 0; i < 3; ++i) {
-    const double distance = std::fabs(t[0] * ra[i] + t[1] * ra[3 + i] + t[2] * ra[6 + i]);
-    const double reach = (*a)[i] + c[i][0] * (*b)[0] + c[i][1] * (*b)[1] + c[i][2] * (*b)[2];
-    if (distance > reach + margin) return true;
-  }
-  for (int j = 0; j < 3; ++j) {
-    const double distance = std::fabs(t[0] * rb[j] + t[1] * rb[3 + j] + t[2] * rb[6 + j]);
-    const double reach = (*b)[j] + c[0][j] * (*a)[0] + c[1][j] * (*a)[1] + c[2][j] * (*a)[2];
-    if (distance > reach + margin) return true;
-  }
-  return false;
+  // MuJoCo passes the pair in the order of the geom types, boxes last: the rims' and lips'
+  // thin sides, which separate most pairs, are tried first.
+  return separated_by_faces_of(rb, *b, ra, *a, t, margin) || separated_by_faces_of(ra, *a, rb, *b, t, margin);
 }
 
 void install_contact_filter() {
