@@ -59,9 +59,10 @@ if "$turner" mode teleop --serial "$sil" 2>"$work/err" >/dev/null; then fail "SA
 grep -q "latched in SAFE (commanded by the host)" "$work/err" || fail "unexpected: $(cat "$work/err")"
 "$turner" mode idle --serial "$sil" | grep -q "now in idle" || fail "idle did not clear SAFE"
 
-"$turner" logs --serial "$sil" --out "$work/hold.h5" --seconds 2 >/dev/null &
+# Line-buffered, so that "recording" shows once the logger holds the port.
+stdbuf -oL "$turner" logs --serial "$sil" --out "$work/hold.h5" --seconds 2 >"$work/hold.out" &
 holder=$!
-sleep 0.7
+wait_for "$work/hold.out" "recording"
 if "$turner" status --serial "$sil" 2>"$work/err" >/dev/null; then fail "a busy port was opened"; fi
 grep -q "is busy: another program holds it" "$work/err" || fail "unexpected error: $(cat "$work/err")"
 [[ $(wc -l <"$work/err") -eq 1 ]] || fail "not one line: $(cat "$work/err")"
