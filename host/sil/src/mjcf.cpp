@@ -1,10 +1,14 @@
 #include "turner/sil/mjcf.hpp"
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <numbers>
+#include <stdexcept>
 
 #include "turner/robot/crane_x7.hpp"
 
@@ -267,6 +271,22 @@ std::string leader_mjcf() {
 )",
       fmt::arg("leader", arm(mjcf_names::kLeaderPrefix, false)),
       fmt::arg("la", actuators(mjcf_names::kLeaderPrefix)));
+}
+
+mjModel* load_mjcf(const std::string& xml) {
+  constexpr const char* kName = "turner_sil.xml";
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), kName);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) throw std::runtime_error(std::string("MuJoCo rejected the SIL world model: ") + error);
+  return m;
 }
 
 }  // namespace turner::sil

@@ -3,7 +3,6 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -12,22 +11,6 @@
 
 namespace turner::sil {
 namespace {
-
-mjModel* load(const std::string& xml) {
-  constexpr const char* kName = "turner_sil.xml";
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
-  }
-  const int index = mj_findFileVFS(vfs.get(), kName);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(kName, vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) throw std::runtime_error(std::string("MuJoCo rejected the SIL world model: ") + error);
-  return m;
-}
 
 int require_id(const mjModel* m, int type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -43,9 +26,9 @@ const char* prefix(ArmSide arm) {
 
 World::World(const ObjectSpec& object)
     : object_(object),
-      model_(load(world_mjcf(object))),
+      model_(load_mjcf(world_mjcf(object))),
       data_(mj_makeData(model_)),
-      leader_model_(load(leader_mjcf())),
+      leader_model_(load_mjcf(leader_mjcf())),
       leader_data_(mj_makeData(leader_model_)) {
   install_contact_filter();
   for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {

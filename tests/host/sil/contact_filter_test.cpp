@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <random>
 #include <string>
 
@@ -18,6 +17,7 @@
 #include "turner/sil/contact_filter.hpp"
 #include "turner/sil/demonstration.hpp"
 #include "turner/sil/demonstration_set.hpp"
+#include "turner/sil/mjcf.hpp"
 
 namespace {
 
@@ -28,18 +28,6 @@ using namespace turner::sil;
 constexpr std::array<const char*, 5> kShapes = {
     R"(type="box" size="0.06 0.02 0.0005")", R"(type="capsule" size="0.0025 0.03")", R"(type="sphere" size="0.01")",
     R"(type="cylinder" size="0.02 0.006")", R"(type="ellipsoid" size="0.03 0.02 0.008")"};
-
-mjModel* load(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  EXPECT_EQ(mj_makeEmptyFileVFS(vfs.get(), "pair.xml", static_cast<int>(xml.size())), 0);
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "pair.xml")], xml.data(), xml.size());
-  char error[512] = "";
-  mjModel* m = mj_loadXML("pair.xml", vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  EXPECT_NE(m, nullptr) << error;
-  return m;
-}
 
 // Two free bodies of the given shapes over a plane, the second with a contact margin.
 std::string pair_model(const char* a, const char* b, double margin) {
@@ -87,7 +75,7 @@ TEST(ContactFilter, NeverDiscardsAPairTheNarrowPhaseFindsTouching) {
   for (const char* a : kShapes) {
     for (const char* b : kShapes) {
       for (const double margin : {0.0, 0.004}) {
-        mjModel* m = load(pair_model(a, b, margin));
+        mjModel* m = load_mjcf(pair_model(a, b, margin));
         ASSERT_NE(m, nullptr);
         mjData* d = mj_makeData(m);
         for (int trial = 0; trial < 300; ++trial) {
@@ -126,7 +114,7 @@ TEST(ContactFilter, NeverDiscardsAPairTheNarrowPhaseFindsTouching) {
 }
 
 TEST(ContactFilter, KeepsMujocosOwnRulesForPairsOfOneBodyAndOfExcludedTypes) {
-  mjModel* m = load(R"(<mujoco><worldbody>
+  mjModel* m = load_mjcf(R"(<mujoco><worldbody>
     <body><freejoint/><geom type="sphere" size="0.02"/><geom type="sphere" size="0.02" pos="0.01 0 0"/>
       <body pos="0 0 0.03"><joint type="hinge"/><geom type="sphere" size="0.02"/></body></body>
     <body pos="0.01 0 0"><freejoint/><geom type="sphere" size="0.02" contype="2" conaffinity="2"/></body>

@@ -10,6 +10,8 @@
 
 #include "turner/sil/scene.hpp"
 
+struct mjModel_;
+
 namespace turner::sil {
 
 // Names shared between the model and the code that reads it.
@@ -41,5 +43,9 @@ struct Turner {
 
 std::string world_mjcf(const ObjectSpec& object);
 std::string leader_mjcf();
+
+// Compiles an MJCF text held in memory (through MuJoCo's virtual file system). The caller
+// owns the model (mj_deleteModel). Throws std::runtime_error with MuJoCo's message.
+mjModel_* load_mjcf(const std::string& xml);
 
 }  // namespace turner::sil
