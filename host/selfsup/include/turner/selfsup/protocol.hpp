@@ -48,9 +48,9 @@ struct Protocol {
   // Round 2's fine-tuning, on about twice round 1's data. On runs/selfsup-v10's round-2 data
   // its validation loss still fell at the 6th epoch (1.134e-3) and at the 12th (1.096e-3);
   // retrained 12 epochs, round 2 succeeded in 88.2 % instead of 85.5 %, its mean |t_f − T|
-  // 0.09 s instead of 0.15 s. Round 1's loss also still falls at its 6th epoch, but 12 for
-  // round 1 and its ablation as well would take the run past 45 minutes on 2 cores; round 2's
-  // model is the one the run ends on and the untrained objects start from.
+  // 0.09 s instead of 0.15 s. Round 1's loss also still falls at its 6th epoch, and at 12 round
+  // 1 alone succeeds more often (87.4 % against 83.3 %), but round 2 fine-tuned from it then
+  // reaches only 82.8 % (runs/diag-v12-all12, docs/selfsup.md): round 1 stays at 6.
   TrainingLength round2_fine_tune{12, 6};
   double learning_rate = 3e-3;
   // A fine-tuning starts from a model that already does the task; at 1e-3 round 2 (on
