@@ -38,7 +38,12 @@ void collect(const CollectOptions& o) {
   double sum_signed_error = 0.0;
   double sum_squared_error = 0.0;
   int timed = 0;
+  // t_f against the simulation's contacts: the object's first with the tray (the issue's
+  // ground truth) and the turner's (what θ2's reaction torque feels).
   double worst_truth_error = 0.0;
+  double worst_turner_error = 0.0;
+  int within_20ms = 0;
+  int against_truth = 0;
   for (const auto& entry : manifest.entries()) {
     successes += entry.success ? 1 : 0;
     if (!entry.success || entry.completion_time_s < 0.0) continue;
@@ -50,7 +55,13 @@ void collect(const CollectOptions& o) {
     ++timed;
     const dataset::Episode e = dataset::read_episode(std::filesystem::path(o.out) / entry.file);
     if (e.truth && e.truth->object_tray_contact_s >= 0.0) {
-      worst_truth_error = std::max(worst_truth_error, std::abs(entry.completion_time_s - e.truth->object_tray_contact_s));
+      const double truth_error = std::abs(entry.completion_time_s - e.truth->object_tray_contact_s);
+      worst_truth_error = std::max(worst_truth_error, truth_error);
+      within_20ms += truth_error <= 0.020 ? 1 : 0;
+      ++against_truth;
+    }
+    if (e.truth && e.truth->turner_tray_contact_s >= 0.0) {
+      worst_turner_error = std::max(worst_turner_error, std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s));
     }
   }
   fmt::print("{} demonstrations in {} ({} successful), manifest {}/{}\n", manifest.entries().size(), o.out, successes,
@@ -59,7 +70,9 @@ void collect(const CollectOptions& o) {
     const double mean = sum_signed_error / timed;
     fmt::print("t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
                mean, sum_squared_error / timed - mean * mean);
-    fmt::print("t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms\n", 1000.0 * worst_truth_error);
+    fmt::print("t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms, {} of {} within 20 ms\n",
+               1000.0 * worst_truth_error, within_20ms, against_truth);
+    fmt::print("t_f against the turner's first tray contact: max |error| {:.1f} ms\n", 1000.0 * worst_turner_error);
   }
 }
 
@@ -177,9 +190,9 @@ void show(const std::string& path, const std::string& out) {
   fmt::print("  success (tray image): {}; completion time t_f: {}\n", e.success ? "yes" : "no",
              e.measured_completion_time_s >= 0.0 ? fmt::format("{:.3f} s", e.measured_completion_time_s) : "not found");
   if (e.truth) {
-    fmt::print("  simulation: object at ({:.4f}, {:.4f}) m, first tray contact {}, resting on the tray: {}\n", e.truth->x_m,
-               e.truth->y_m,
-               e.truth->object_tray_contact_s >= 0.0 ? fmt::format("{:.3f} s", e.truth->object_tray_contact_s) : "none",
+    const auto when = [](double t_s) { return t_s >= 0.0 ? fmt::format("{:.3f} s", t_s) : std::string("none"); };
+    fmt::print("  simulation: object at ({:.4f}, {:.4f}) m, first tray contact {} (the turner's {}), resting on the tray: {}\n",
+               e.truth->x_m, e.truth->y_m, when(e.truth->object_tray_contact_s), when(e.truth->turner_tray_contact_s),
                e.truth->object_on_tray ? "yes" : "no");
   }
   const std::filesystem::path folder = out.empty() ? std::filesystem::path(path).parent_path() : std::filesystem::path(out);

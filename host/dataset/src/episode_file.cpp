@@ -214,6 +214,7 @@ void write_episode(const Episode& e, const std::filesystem::path& path) {
         attribute(truth, "y_m", e.truth->y_m);
         attribute(truth, "object_tray_contact_s", e.truth->object_tray_contact_s);
         attribute(truth, "object_on_tray", e.truth->object_on_tray ? 1 : 0);
+        attribute(truth, "turner_tray_contact_s", e.truth->turner_tray_contact_s);
       }
     }
     std::filesystem::rename(temporary, path);
@@ -261,6 +262,10 @@ Episode read_episode(const std::filesystem::path& path) {
       Handle truth(H5Gopen2(file, "truth", H5P_DEFAULT), H5Gclose);
       e.truth = Episode::Truth{read_double(truth, "x_m"), read_double(truth, "y_m"),
                                read_double(truth, "object_tray_contact_s"), read_int(truth, "object_on_tray") != 0};
+      // Files written before the turner's contact was recorded lack it: they read as "none".
+      if (H5Aexists(truth, "turner_tray_contact_s") > 0) {
+        e.truth->turner_tray_contact_s = read_double(truth, "turner_tray_contact_s");
+      }
     }
     return e;
   } catch (const Failure& error) {

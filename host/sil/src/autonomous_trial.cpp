@@ -161,6 +161,7 @@ class Device final : public AutonomousDevice::Parts {
       pipe_.telemetry.clear();
       rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
       if (truth.object_tray_contact_s < 0.0 && world.object_touches_tray()) truth.object_tray_contact_s = world.time() - t0;
+      if (truth.turner_tray_contact_s < 0.0 && world.turner_touches_tray()) truth.turner_tray_contact_s = world.time() - t0;
     }
     AutonomousOutcome out;
     const wire::Status status = app_->status();

@@ -245,6 +245,7 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
       return human.torque(time, q, qd);
     });
     if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray()) truth.object_tray_contact_s = world_->time();
+    if (truth.turner_tray_contact_s < 0.0 && world_->turner_touches_tray()) truth.turner_tray_contact_s = world_->time();
   }
   truth.object_on_tray = world_->object_rests_on_tray();
   e.truth = truth;

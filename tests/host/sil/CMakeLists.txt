@@ -8,6 +8,9 @@ add_executable(turner-tests-sil
   sil_trial_test.cpp
   vision_test.cpp
 )
-target_link_libraries(turner-tests-sil PRIVATE turner_sil turner_vision turner_dataset GTest::gtest_main)
+# HDF5 itself for the dataset test, which edits a file to make one of an older layout.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TURNER_TESTS_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+target_link_libraries(turner-tests-sil PRIVATE turner_sil turner_vision turner_dataset PkgConfig::TURNER_TESTS_HDF5 GTest::gtest_main)
 turner_host_code(turner-tests-sil)
 gtest_discover_tests(turner-tests-sil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS host)

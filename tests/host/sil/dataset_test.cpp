@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <filesystem>
 #include <fstream>
@@ -59,7 +60,7 @@ Episode sample_episode() {
   e.start_image = {4, 3, std::vector<std::uint8_t>(36, 0)};
   for (std::size_t i = 0; i < 36; ++i) e.start_image.rgb[i] = static_cast<std::uint8_t>(i * 7);
   e.end_image = {4, 3, std::vector<std::uint8_t>(36, 200)};
-  e.truth = Episode::Truth{0.551, 0.049, 8.21, true};
+  e.truth = Episode::Truth{0.551, 0.049, 8.21, true, 8.196};
   return e;
 }
 
@@ -98,6 +99,26 @@ TEST(EpisodeFile, RoundTripsEveryField) {
   EXPECT_DOUBLE_EQ(r.truth->x_m, 0.551);
   EXPECT_DOUBLE_EQ(r.truth->object_tray_contact_s, 8.21);
   EXPECT_TRUE(r.truth->object_on_tray);
+  EXPECT_DOUBLE_EQ(r.truth->turner_tray_contact_s, 8.196);
+}
+
+TEST(EpisodeFile, AFileWithoutTheTurnersContactReadsItAsNone) {
+  // Episodes recorded before the turner's tray contact was kept have every other attribute.
+  const fs::path dir = scratch("noturnercontact");
+  write_episode(sample_episode(), dir / "e.h5");
+  {
+    const hid_t file = H5Fopen((dir / "e.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t truth = H5Gopen2(file, "truth", H5P_DEFAULT);
+    ASSERT_GE(truth, 0);
+    EXPECT_GE(H5Adelete(truth, "turner_tray_contact_s"), 0);
+    H5Gclose(truth);
+    H5Fclose(file);
+  }
+  const Episode r = read_episode(dir / "e.h5");
+  ASSERT_TRUE(r.truth.has_value());
+  EXPECT_DOUBLE_EQ(r.truth->object_tray_contact_s, 8.21);
+  EXPECT_LT(r.truth->turner_tray_contact_s, 0.0);
 }
 
 TEST(EpisodeFile, WithoutTruthReadsWithoutTruth) {

@@ -101,6 +101,9 @@ TEST(SilDemonstration, SucceedsAndItsMeasurementsAgreeWithTheSimulation) {
   EXPECT_NEAR(e.measured_completion_time_s, 8.0, 1.0);
   ASSERT_GT(e.truth->object_tray_contact_s, 0.0);
   EXPECT_NEAR(e.measured_completion_time_s, e.truth->object_tray_contact_s, 0.020);
+  // The turner meets the tray as well, together with the object in this put.
+  ASSERT_GT(e.truth->turner_tray_contact_s, 0.0);
+  EXPECT_NEAR(e.measured_completion_time_s, e.truth->turner_tray_contact_s, 0.020);
   EXPECT_EQ(e.leader.size(), e.follower.size());
   EXPECT_GT(static_cast<double>(e.leader.size()) / e.rate_hz, 9.0);
   EXPECT_EQ(e.start_image.width, 640);
@@ -130,6 +133,7 @@ TEST(SilDemonstration, AnOperatorWhoNeverMovesFailsAndNoCompletionTimeIsFound) {
   ASSERT_TRUE(e.truth.has_value());
   EXPECT_FALSE(e.truth->object_on_tray);
   EXPECT_LT(e.truth->object_tray_contact_s, 0.0);
+  EXPECT_LT(e.truth->turner_tray_contact_s, 0.0);
   EXPECT_LT(e.measured_completion_time_s, 0.0);
 }
 

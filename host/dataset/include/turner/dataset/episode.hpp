@@ -44,6 +44,10 @@ struct Episode {
     double y_m = 0.0;
     double object_tray_contact_s = -1.0;  // first contact of the object with the tray; < 0 if none
     bool object_on_tray = false;          // at rest on the tray at the end
+    // First contact of the turner's blade with the tray; < 0 if none. θ2's reaction torque
+    // feels the turner meeting the tray, not the object: where the object lands well before or
+    // after the blade, t_f follows this moment rather than the object's.
+    double turner_tray_contact_s = -1.0;
   };
   std::optional<Truth> truth;
 };

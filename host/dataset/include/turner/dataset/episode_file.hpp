@@ -4,7 +4,7 @@
 //                        completion_time_s
 //   /leader/{theta,omega,tau}, /follower/{theta,omega,tau}   float32 [samples, 8], rad, rad/s, N·m
 //   /images/start, /images/end                                uint8 [480, 640, 3], RGB, top row first
-//   /truth (attributes x_m, y_m, object_tray_contact_s, object_on_tray)   simulation only
+//   /truth (attributes x_m, y_m, object_tray_contact_s, object_on_tray, turner_tray_contact_s)   simulation only
 // Files carry no timestamps, so the same episode always gives the same bytes.
 #pragma once
 
