@@ -38,8 +38,8 @@ void collect(const CollectOptions& o) {
   double sum_signed_error = 0.0;
   double sum_squared_error = 0.0;
   int timed = 0;
-  // t_f against the simulation's contacts: the object's first with the tray (the issue's
-  // ground truth) and the turner's (what θ2's reaction torque feels).
+  // t_f against the simulation's contacts: the object's first with the tray (the put itself)
+  // and the turner's (what θ2's reaction torque feels).
   double worst_truth_error = 0.0;
   double worst_turner_error = 0.0;
   int within_20ms = 0;
