@@ -12,16 +12,19 @@ void CompletionTimeDetector::reset() {
   next_ = 0;
   completion_time_.reset();
   crossing_time_.reset();
+  reaction_.reset();
 }
 
-std::optional<float> CompletionTimeDetector::update(float time_s, float theta1_rad, float tau2_Nm) {
+std::optional<float> CompletionTimeDetector::update(float time_s, float theta1_rad, float omega2_rad_s, float tau2_Nm) {
   if (completion_time_) return std::nullopt;
+  // The lags run on every sample, in the putting phase or not: they carry the arm's motion.
+  const float tau2 = reaction_.update(omega2_rad_s, tau2_Nm);
   if (!over_tray(theta1_rad)) {
     // Outside the putting phase nothing counts, and no earlier rise may be walked back into.
     count_ = 0;
     return std::nullopt;
   }
-  const float pressing = parameters_.press_sign * tau2_Nm;
+  const float pressing = parameters_.press_sign * tau2;
   times_[next_] = time_s;
   pressing_[next_] = pressing;
   next_ = (next_ + 1) % kHistory;

@@ -7,6 +7,7 @@ add_executable(turner-tests-common
   crc32_test.cpp
   disturbance_observer_test.cpp
   four_channel_law_test.cpp
+  lag_matched_reaction_test.cpp
   limit_report_test.cpp
   pseudo_differentiator_test.cpp
   reaction_force_observer_test.cpp

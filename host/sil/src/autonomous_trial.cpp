@@ -136,7 +136,7 @@ class Device final : public AutonomousDevice::Parts {
     expect_ok(ask([](auto out) { return wire::encode_set_telemetry(1, out); }), "set_telemetry");
     expect_ok(ask([](auto out) { return wire::encode_set_mode(wire::Mode::autonomous, out); }), "set_mode autonomous");
 
-    task::CompletionTimeDetector detector(sil_completion_time_parameters());
+    task::CompletionTimeDetector detector(sil_completion_time_parameters(session.controller_config()));
     dataset::Episode::Truth truth{spec.position.x_m, spec.position.y_m, -1.0, false};
     const auto ticks = static_cast<std::size_t>(std::ceil((spec.commanded_T_s + kAfterPut_s) / kPeriod_s));
     e.leader.reserve(ticks);
@@ -156,7 +156,7 @@ class Device final : public AutonomousDevice::Parts {
         e.leader.push_back(s.leader);
         e.follower.push_back(s.follower);
         const auto t = static_cast<float>(static_cast<double>(e.follower.size() - 1) * kPeriod_s);
-        detector.update(t, s.follower.theta[joint(1)], s.follower.tau[joint(2)]);
+        detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
       }
       pipe_.telemetry.clear();
       rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });

@@ -65,10 +65,13 @@ OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng) {
   return s;
 }
 
-task::CompletionTimeParameters sil_completion_time_parameters() {
+task::CompletionTimeParameters sil_completion_time_parameters(const control::ControllerConfig& config) {
   task::CompletionTimeParameters p;
   p.press_sign = -1.0f;
   p.put_theta1_rad = -0.45f;
+  p.inertia_kgm2 = config.follower.inertia[joint(2)];
+  p.cutoff_rad_s = config.cutoff_rad_s[joint(2)];
+  p.period_s = config.period_s;
   return p;
 }
 
@@ -224,7 +227,7 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
   firmware::TeleopLoop loop(rig.bus(), *controller_);
   rig.begin_period();
   if (!loop.start()) throw std::runtime_error("demonstration " + spec.id + ": the arms did not report their angles");
-  task::CompletionTimeDetector detector(sil_completion_time_parameters());
+  task::CompletionTimeDetector detector(sil_completion_time_parameters(config_));
   dataset::Episode::Truth truth{spec.position.x_m, spec.position.y_m, -1.0, false};
   const double duration = motion.duration_s() + kSettle_s;
   const auto ticks = static_cast<std::size_t>(std::ceil(duration / kPeriod_s));
@@ -240,7 +243,8 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
     const control::BilateralStep& step = loop.step();
     e.leader.push_back(step.leader.response);
     e.follower.push_back(step.follower.response);
-    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)], step.follower.response.tau[joint(2)]);
+    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)], step.follower.response.omega[joint(2)],
+                    step.follower.response.tau[joint(2)]);
     rig.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
       return human.torque(time, q, qd);
     });

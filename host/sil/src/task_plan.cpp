@@ -51,9 +51,14 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double* j = style.phase_jitter;
   // Each phase takes its share of the time to the put, but a person does not hurry the
   // delicate ones past a minimum: at short T the slack comes out of reaching and carrying.
+  // The put's descent turns the blade from the carry's tilt to tip down while it drops onto
+  // the tray: in 0.45 s the follower's wrist and elbow (not led there, see leading_motion)
+  // lag and then overshoot, and in three 4 s puts of the light pancake the blade stalled a
+  // millimetre above the tray while the pancake's overhanging edge already lay on it, 22 to
+  // 122 ms before the blade came down; in 0.6 s blade and pancake meet within 16 ms.
   std::array<double, 5> share = {0.24 * (1 + j[0]), 0.20 * (1 + j[1]), 0.12 * (1 + j[2]), 0.32 * (1 + j[3]),
                                  0.12 * (1 + j[4])};
-  constexpr std::array<double, 5> kMinimum_s = {0.5, 0.45, 0.5, 0.6, 0.45};
+  constexpr std::array<double, 5> kMinimum_s = {0.5, 0.45, 0.5, 0.6, 0.6};
   const double total_share = share[0] + share[1] + share[2] + share[3] + share[4];
   std::array<double, 5> d{};
   for (std::size_t i = 0; i < d.size(); ++i) d[i] = share[i] / total_share * T;

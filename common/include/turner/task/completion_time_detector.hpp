@@ -6,16 +6,19 @@
 // The reaction torque comes through the disturbance observer, a first-order lag of 1/g
 // (67 ms for θ2's 15 rad/s), and the operator's press builds up over a few tenths of a
 // second: the threshold crossing itself trails the contact by 0.3–0.4 s. The crossing only
-// identifies which rise is the put; the detector reports where that rise began. Before the
-// contact the torque drifts with the arm's own motion, slowly (it slows down as the turner
-// nears the tray, so the drift flattens into a basin); the contact turns the torque up
-// steeply, into the press. So: within the history before the crossing, from the lowest
-// point of the torque (the basin's floor, or the impact's dip when the turner comes down
-// fast), the first moment at which the torque climbs faster than any drift of the arm's
-// own — its local slope, fitted over a few samples against the encoders' quantisation noise.
-// Taking the lowest point itself would report the start of a flat basin, tens of
-// milliseconds before the contact; walking back from the crossing would stop at a ripple of
-// the press after a fast impact.
+// identifies which rise is the put; the detector reports where that rise began. It reads
+// τ_res with the observer's lags matched (lag_matched_reaction.hpp): as the RFOB gives it,
+// τ_res also carries the arm's own jerk, which in a fast put climbs as steeply as the press
+// (3.4–4 N·m/s in the 4 s demonstrations, before the turner touches). Matched, the torque
+// before the contact only drifts, slowly, with what the paper's model leaves out (the
+// off-diagonal inertia, the gravity model's error; it slows down as the turner nears the
+// tray, so the drift flattens into a basin); the contact turns it up, into the press. So:
+// within the history before the crossing, from the lowest point of the torque (the basin's
+// floor, or the impact's dip when the turner comes down fast), the first moment at which the
+// torque climbs faster than that drift — its local slope, fitted over a few samples against
+// the encoders' quantisation noise. Taking the lowest point itself would report the start of
+// a flat basin, tens of milliseconds before the contact; walking back from the crossing
+// would stop at a ripple of the press after a fast impact.
 //
 // Streaming and allocation-free, so that the firmware can run it on the device as well.
 #pragma once
@@ -23,6 +26,9 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+
+#include "turner/control/lag_matched_reaction.hpp"
+#include "turner/robot/crane_x7.hpp"
 
 namespace turner::task {
 
@@ -33,21 +39,31 @@ struct CompletionTimeParameters {
   float press_sign = 1.0f;
   // The arm is over the tray when θ1 is beyond this angle, on the side given by its sign.
   float put_theta1_rad = -0.45f;
-  // Faster than the torque drifts with the arm's own motion before the contact (mostly under
-  // 2 N·m/s as the turner comes down; a fast put that slows itself before the touch reaches
-  // 3), slower than the operator's press after it (4 N·m/s and more) [N·m/s].
-  float rise_rate_Nm_s = 3.0f;
+  // Faster than the matched torque drifts before the contact, slower than the press after it
+  // [N·m/s]. In the 48 demonstrations the contact is found within 20 ms of the pancake's
+  // touch for any rate from 1.0 to 1.2 (22 ms at 1.5): the press's first climb behind two lags
+  // is gentle, so the rate sits at the low end, clear of the drift.
+  float rise_rate_Nm_s = 1.2f;
   // Samples either side of the one whose slope is fitted: 17 samples, 34 ms at 500 Hz,
   // average the encoders' quantisation steps out of the slope.
   int slope_half_window = 8;
+  // θ2's observer, as the RFOB that gives τ_res has it: nominal inertia J2 [kg·m²], cut-off
+  // g [rad/s] (the pseudo-differentiator's and the observer's), control period [s].
+  float inertia_kgm2 = crane_x7::kJ[1];
+  float cutoff_rad_s = 15.0f;
+  float period_s = 0.002f;
 };
 
 class CompletionTimeDetector {
  public:
-  explicit CompletionTimeDetector(const CompletionTimeParameters& parameters = {}) : parameters_(parameters) {}
+  explicit CompletionTimeDetector(const CompletionTimeParameters& parameters = {})
+      : parameters_(parameters),
+        reaction_(parameters.inertia_kgm2, parameters.cutoff_rad_s, parameters.period_s) {}
 
-  // One control period's sample. Returns t_f once, at the sample that crosses the threshold.
-  std::optional<float> update(float time_s, float theta1_rad, float tau2_Nm);
+  // One control period's sample: θ1, θ2's pseudo-differentiated velocity and its τ_res, every
+  // period from the start of the trial. Returns t_f once, at the sample that crosses the
+  // threshold.
+  std::optional<float> update(float time_s, float theta1_rad, float omega2_rad_s, float tau2_Nm);
 
   [[nodiscard]] std::optional<float> completion_time() const { return completion_time_; }
   [[nodiscard]] std::optional<float> crossing_time() const { return crossing_time_; }
@@ -66,6 +82,7 @@ class CompletionTimeDetector {
   [[nodiscard]] float onset() const;
 
   CompletionTimeParameters parameters_;
+  control::LagMatchedReaction reaction_;
   std::array<float, kHistory> times_{};
   std::array<float, kHistory> pressing_{};
   std::size_t count_ = 0;  // samples in the history, up to kHistory

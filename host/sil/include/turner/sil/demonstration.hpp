@@ -54,8 +54,9 @@ inline constexpr double kOnTrayShare = 0.75;
 // 12 mm lip is tilted at most 8°; one propped against the hot plate's rim far more.
 inline constexpr double kMaxTilt_rad = 15.0 * 3.14159265358979 / 180.0;
 // The completion-time detector for these arms: pressing down on the tray makes θ2's reaction
-// torque negative in the servos' angle convention; the tray lies at θ1 < −0.45 rad.
-task::CompletionTimeParameters sil_completion_time_parameters();
+// torque negative in the servos' angle convention; the tray lies at θ1 < −0.45 rad; θ2's
+// observer is the follower's in the configuration.
+task::CompletionTimeParameters sil_completion_time_parameters(const control::ControllerConfig& config);
 
 class DynamixelRig;
 
