@@ -50,12 +50,14 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double T = style.put_time_s;
   const double* j = style.phase_jitter;
   // Each phase takes its share of the time to the put, but a person does not hurry the
-  // delicate ones past a minimum: at short T the slack comes out of reaching and carrying.
+  // delicate ones past a minimum: at short T the slack comes out of reaching, down to its own
+  // minimum, and only then out of carrying (a hurried carry throws the object).
   // The put's descent turns the blade from the carry's tilt to tip down while it drops onto
   // the tray: in 0.45 s the follower's wrist and elbow (not led there, see leading_motion)
   // lag and then overshoot, and in three 4 s puts of the light pancake the blade stalled a
   // millimetre above the tray while the pancake's overhanging edge already lay on it, 22 to
-  // 122 ms before the blade came down; in 0.6 s blade and pancake meet within 16 ms.
+  // 122 ms before the blade came down; in 0.6 s, the time taken from the reach, blade and
+  // pancake meet within 6 ms.
   std::array<double, 5> share = {0.24 * (1 + j[0]), 0.20 * (1 + j[1]), 0.12 * (1 + j[2]), 0.32 * (1 + j[3]),
                                  0.12 * (1 + j[4])};
   constexpr std::array<double, 5> kMinimum_s = {0.5, 0.45, 0.5, 0.6, 0.6};
@@ -63,18 +65,15 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   std::array<double, 5> d{};
   for (std::size_t i = 0; i < d.size(); ++i) d[i] = share[i] / total_share * T;
   double deficit = 0.0;
-  double flexible = 0.0;
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (d[i] < kMinimum_s[i]) {
       deficit += kMinimum_s[i] - d[i];
       d[i] = kMinimum_s[i];
-    } else if (i == 0 || i == 3) {
-      flexible += d[i];
     }
   }
-  for (const std::size_t i : {std::size_t{0}, std::size_t{3}}) {
-    if (flexible > 0.0) d[i] -= deficit * d[i] / flexible;
-  }
+  const double from_reach = std::min(deficit, std::max(0.0, d[0] - kMinimum_s[0]));
+  d[0] -= from_reach;
+  d[3] -= deficit - from_reach;
   const double reach = d[0], slide = d[1], lift = d[2], transport = d[3], descend = d[4];
 
   const double px = object.x_m + style.placement_dx_m;

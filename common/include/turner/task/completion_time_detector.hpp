@@ -39,10 +39,10 @@ struct CompletionTimeParameters {
   float press_sign = 1.0f;
   // The arm is over the tray when θ1 is beyond this angle, on the side given by its sign.
   float put_theta1_rad = -0.45f;
-  // Faster than the matched torque drifts before the contact, slower than the press after it
-  // [N·m/s]. In the 48 demonstrations the contact is found within 20 ms of the pancake's
-  // touch for any rate from 1.0 to 1.2 (22 ms at 1.5): the press's first climb behind two lags
-  // is gentle, so the rate sits at the low end, clear of the drift.
+  // Faster than the matched torque drifts before the contact, slower than the press's first
+  // climb behind the two lags [N·m/s]. In the 48 demonstrations any rate from 1.0 to 1.5
+  // finds every contact within 10 ms of the pancake's touch; at 0.8 one is taken 72 ms early
+  // in the drift, at 2.0 one is found 50 ms late.
   float rise_rate_Nm_s = 1.2f;
   // Samples either side of the one whose slope is fitted: 17 samples, 34 ms at 500 Hz,
   // average the encoders' quantisation steps out of the slope.
