@@ -46,10 +46,11 @@ inline constexpr int kSuccessPixels = 500;
 inline constexpr double kOnTrayHeight_m = 0.03;
 // The share of the object's pixels in the tray camera's view that must lie low over the
 // tray: an object half on the tray, half on the plate's rim or above the gap between them,
-// is not put (at most 49 % of it over the tray, in the operator's survey, and 69 % for one
-// propped at 22° across the gap); one resting on the tray's lip and overhanging it is (88 %,
-// and 79 % for a pancake flipped by a 3 s put onto the lip, 13° from level).
-inline constexpr double kOnTrayShare = 0.75;
+// is not put (at most 49 % of it over the tray, in the operator's survey); one resting on the
+// tray's lip and overhanging it is (88 %; 79 % for a pancake flipped by a 3 s put onto the
+// lip, 13° from level; 71 % for one flipped onto the lip at 14°). One propped at 22° across
+// the gap (69 %) is told apart by its tilt (kMaxTilt_rad), not by this share.
+inline constexpr double kOnTrayShare = 0.6;
 // How far from level a put object may lie: a pancake resting on the tray's floor and its
 // 12 mm lip is tilted at most 8°; one propped against the hot plate's rim far more.
 inline constexpr double kMaxTilt_rad = 15.0 * 3.14159265358979 / 180.0;
