@@ -73,8 +73,13 @@ int main() {
     bus.request(start);
     while (!bus.complete() && g_clock.now_us() - start < window_us) bus.poll(g_clock.now_us());
   };
-  // The first angles may take a while (the buses just came up); the loop's will not.
-  read_servos(50'000);
+  // The first angles may take a while: the buses just came up, and a servo answers only once
+  // it has booted after power-up. Ask again, in 50 ms windows, for up to 2 s; the loop's own
+  // reads then have one period each.
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    read_servos(50'000);
+    if (bus.complete()) break;
+  }
   if (!app.start()) {
     say("turner firmware: the servos did not report their angles\n");
     return 3;
