@@ -14,11 +14,13 @@
 // which leaves the reaction (and the model's errors) behind two lags and no motion at all.
 // The control loop keeps the paper's τ_res: this is only for reading it.
 //
-// The same matched-pole lag as the pseudo-differentiator and the observer, so that the
-// cancellation is exact in discrete time; allocation-free, for the device as well.
+// The observer's acceleration is the velocity's difference through the same lag, which is
+// what the pseudo-differentiator computes from its input; with the same matched-pole lag the
+// cancellation is exact in discrete time. Allocation-free, for the device as well.
 #pragma once
 
 #include "turner/control/first_order_lag.hpp"
+#include "turner/control/pseudo_differentiator.hpp"
 
 namespace turner::control {
 
@@ -27,34 +29,27 @@ class LagMatchedReaction {
   LagMatchedReaction() = default;
   // inertia, cutoff and period: those of the observer that produced τ_res.
   LagMatchedReaction(float inertia, float cutoff_rad_s, float period_s)
-      : acceleration_lag_(cutoff_rad_s, period_s),
-        torque_lag_(cutoff_rad_s, period_s),
-        inertia_(inertia),
-        inv_period_(1.0f / period_s) {}
+      : acceleration_(cutoff_rad_s, period_s), torque_lag_(cutoff_rad_s, period_s), inertia_(inertia) {}
 
   // omega: the pseudo-differentiated θ̇ at this tick; tau_res: the RFOB's output at this tick.
   // The first sample after construction or reset() starts the lags at rest there.
   float update(float omega, float tau_res) {
     if (!primed_) {
-      previous_omega_ = omega;
-      acceleration_lag_.reset(0.0f);
+      acceleration_.reset(omega);
       torque_lag_.reset(tau_res);
       primed_ = true;
     }
     // J·G²·θ̈ as the observer took it off: the velocity's difference through its lag.
-    const float inertial = inertia_ * acceleration_lag_.update((omega - previous_omega_) * inv_period_);
-    previous_omega_ = omega;
+    const float inertial = inertia_ * acceleration_.update(omega);
     return torque_lag_.update(tau_res + inertial) - inertial;
   }
 
   void reset() { primed_ = false; }
 
  private:
-  FirstOrderLag acceleration_lag_;
+  PseudoDifferentiator acceleration_;  // of θ̇: θ̈ as the observer has it
   FirstOrderLag torque_lag_;
   float inertia_ = 0.0f;
-  float inv_period_ = 0.0f;
-  float previous_omega_ = 0.0f;
   bool primed_ = false;
 };
 

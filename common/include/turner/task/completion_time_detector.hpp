@@ -51,7 +51,7 @@ struct CompletionTimeParameters {
   // g [rad/s] (the pseudo-differentiator's and the observer's), control period [s].
   float inertia_kgm2 = crane_x7::kJ[1];
   float cutoff_rad_s = 15.0f;
-  float period_s = 0.002f;
+  float period_s = crane_x7::kControlPeriod_s;
 };
 
 class CompletionTimeDetector {
