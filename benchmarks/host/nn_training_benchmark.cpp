@@ -37,9 +37,8 @@ void BM_TrainingBatch(benchmark::State& state) {
   config.max_epochs = 1u << 30;
   Trainer trainer(training, validation, fresh_training(config, NetShape::s2sm(config.layers, config.units), 0));
   for (auto _ : state) benchmark::DoNotOptimize(trainer.run_epoch());
-  state.counters["seq_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(kBatch * kSteps) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  state.counters["seq_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(kBatch * kSteps) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TrainingBatch)
     ->ArgNames({"layers", "units", "threads", "batch"})

@@ -14,7 +14,8 @@ using namespace turner::sil;
 
 DemonstrationCondition eight_second_condition() {
   for (const DemonstrationCondition& c : paper_demonstration_set()) {
-    if (c.position == GridPosition::upper_left && c.commanded_T_s == 8.0 && c.object.mass_kg == 0.03 && c.trial == 1) return c;
+    if (c.position == GridPosition::upper_left && c.commanded_T_s == 8.0 && c.object.mass_kg == 0.03 && c.trial == 1)
+      return c;
   }
   return paper_demonstration_set().front();
 }

@@ -80,7 +80,10 @@ void fixed_size(const char* role, const nn::ModelDims& d) {
   }
   const std::uint64_t worst_instructions = instructions(worst + 1);  // + the 40-instruction resolution
   line.append("  sliced over ").append_uint(kTicksPerInference).append(" ticks: budget ").append_uint(budget);
-  line.append(" MACs/tick, ").append_uint(most_ticks).append(" ticks/step, worst tick ").append_uint(worst_instructions);
+  line.append(" MACs/tick, ")
+      .append_uint(most_ticks)
+      .append(" ticks/step, worst tick ")
+      .append_uint(worst_instructions);
   line.append(" instructions; share limit ").append_uint(nn::kInferenceInstructionsPerTick).append(": ");
   line.append(worst_instructions <= nn::kInferenceInstructionsPerTick ? "within" : "EXCEEDED");
   emit();

@@ -39,9 +39,8 @@ const BilateralStep& BilateralController::tick(const PerJoint<float>& theta_lead
                                                const PerJoint<float>& theta_follower) {
   const ArmResponse& leader = leader_observer_.update(theta_leader, step_.leader.tau_motor);
   const ArmResponse& follower = follower_observer_.update(theta_follower, step_.follower.tau_motor);
-  const BilateralReferences refs = four_channel_references(config_.gains, config_.leader.inertia,
-                                                           config_.follower.inertia, leader, follower,
-                                                           config_.theta3_hold_rad);
+  const BilateralReferences refs = four_channel_references(
+      config_.gains, config_.leader.inertia, config_.follower.inertia, leader, follower, config_.theta3_hold_rad);
   finish(step_.leader, leader_observer_, refs.leader);
   finish(step_.follower, follower_observer_, refs.follower);
   return step_;
@@ -50,8 +49,8 @@ const BilateralStep& BilateralController::tick(const PerJoint<float>& theta_lead
 const ArmStep& BilateralController::tick_follower(const ArmResponse& leader_command,
                                                   const PerJoint<float>& theta_follower) {
   const ArmResponse& follower = follower_observer_.update(theta_follower, step_.follower.tau_motor);
-  const PerJoint<float> ref = follower_reference(config_.gains, config_.follower.inertia, leader_command, follower,
-                                                 config_.theta3_hold_rad);
+  const PerJoint<float> ref =
+      follower_reference(config_.gains, config_.follower.inertia, leader_command, follower, config_.theta3_hold_rad);
   finish(step_.follower, follower_observer_, ref);
   return step_.follower;
 }

@@ -102,8 +102,8 @@ std::size_t describe(const ConfigError& error, std::span<char> out) {
   if (out.empty()) return 0;
   std::size_t at = append(out, 0, parameter_name(error.parameter));
   const char digit[] = {static_cast<char>('0' + error.index % 10), '\0'};
-  const bool gravity = error.parameter == ConfigParameter::leader_gravity ||
-                       error.parameter == ConfigParameter::follower_gravity;
+  const bool gravity =
+      error.parameter == ConfigParameter::leader_gravity || error.parameter == ConfigParameter::follower_gravity;
   if (error.index != 0) {
     if (!gravity) at = append(out, at, " of joint ");
     at = append(out, at, digit);

@@ -28,7 +28,7 @@ BilateralReferences four_channel_references(const Gains& gains, const PerJoint<f
   BilateralReferences refs{};
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const float force = force_channel(gains, leader, follower, i);
-    refs.leader[i] = -position_channel(gains, leader_inertia, leader, follower, i) + force;   // eq. (3)
+    refs.leader[i] = -position_channel(gains, leader_inertia, leader, follower, i) + force;     // eq. (3)
     refs.follower[i] = position_channel(gains, follower_inertia, leader, follower, i) + force;  // eq. (4)
   }
   refs.leader[joint(3)] = hold_theta3(gains, leader_inertia, leader, theta3_hold_rad);

@@ -4,8 +4,8 @@
 
 namespace turner::control {
 
-PerJoint<float> limit_torque(const PerJoint<float>& torque, const PerJoint<float>& theta,
-                             const PerJoint<float>& omega, const JointLimits& limits, LimitReport& report) {
+PerJoint<float> limit_torque(const PerJoint<float>& torque, const PerJoint<float>& theta, const PerJoint<float>& omega,
+                             const JointLimits& limits, LimitReport& report) {
   report = LimitReport{};
   PerJoint<float> out{};
   for (std::size_t i = 0; i < kJointCount; ++i) {

@@ -2,8 +2,7 @@
 
 namespace turner::control {
 
-ReactionForceObserver::ReactionForceObserver(const ArmModel& model, const PerJoint<float>& cutoff_rad_s,
-                                             float period_s)
+ReactionForceObserver::ReactionForceObserver(const ArmModel& model, const PerJoint<float>& cutoff_rad_s, float period_s)
     : model_(model) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     differentiators_[i] = PseudoDifferentiator(cutoff_rad_s[i], period_s);

@@ -7,6 +7,7 @@
 // buses are whole or kReplyWindow_us has passed, then the tick runs (its Sync Writes end the
 // bus cycle). The servos' setup runs once before the loop; a setup that fails is reported
 // on the console with the servo and the image stops.
+#include "mps2_device.hpp"
 #include "turner/control/bilateral_controller.hpp"
 #include "turner/firmware/application.hpp"
 #include "turner/firmware/serial_transport.hpp"
@@ -14,7 +15,6 @@
 #include "turner/hal/cortex_m/cmsdk_uart.hpp"
 #include "turner/hal/cortex_m/systick_clock.hpp"
 #include "turner/hal/dynamixel/dynamixel_joint_bus.hpp"
-#include "mps2_device.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/robot/crane_x7.hpp"
 #include "turner/text/text_buffer.hpp"
@@ -65,7 +65,7 @@ int main() {
   static firmware::SerialTransport<Uart> transport(host_uart);
   static firmware::DeviceEngine engine;
   static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, mps2::kSlotBytes, engine,
-                                                                             firmware::kEngineCapacity);
+                                                                           firmware::kEngineCapacity);
   using App = firmware::Application<Bus, firmware::SerialTransport<Uart>, hal::RamFlash, hal::cortex_m::SysTickClock>;
   static App app(bus, transport, store, engine, g_clock, controller, mps2::kKind);
   const auto read_servos = [](std::uint32_t window_us) {

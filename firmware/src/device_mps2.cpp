@@ -2,6 +2,7 @@
 // QEMU -serial pty and the host tool the printed pseudo-terminal), modelled arms (the boards
 // have none), and the weight slots in RAM with flash rules (the boards' code memory has no
 // flash controller). Runs until QEMU is stopped.
+#include "mps2_device.hpp"
 #include "turner/control/bilateral_controller.hpp"
 #include "turner/firmware/application.hpp"
 #include "turner/firmware/serial_transport.hpp"
@@ -9,7 +10,6 @@
 #include "turner/hal/cortex_m/cmsdk_uart.hpp"
 #include "turner/hal/cortex_m/systick_clock.hpp"
 #include "turner/hal/model/model_joint_bus.hpp"
-#include "mps2_device.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/robot/crane_x7.hpp"
 
@@ -35,7 +35,7 @@ int main() {
   static firmware::SerialTransport<hal::cortex_m::CmsdkUart> transport(uart);
   static firmware::DeviceEngine engine;
   static firmware::ModelStore<hal::RamFlash, firmware::DeviceEngine> store(flash, mps2::kSlotBytes, engine,
-                                                                             firmware::kEngineCapacity);
+                                                                           firmware::kEngineCapacity);
   using App = firmware::Application<hal::model::ModelJointBus, firmware::SerialTransport<hal::cortex_m::CmsdkUart>,
                                     hal::RamFlash, hal::cortex_m::SysTickClock>;
   static App app(bus, transport, store, engine, g_clock, controller, mps2::kKind);

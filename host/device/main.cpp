@@ -3,15 +3,15 @@
 // interface; its arms are the MuJoCo SIL world, the identified joint model, or two real
 // Dynamixel buses (one U2D2 or other serial adapter per arm, or `turner servo-emulator`'s
 // pseudo-terminals); its weight slots live in memory or in a file.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <sched.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstring>
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -46,7 +46,8 @@ void preload(hal::sil::FileFlash& flash, const std::string& path) {
   firmware::WeightSlots<hal::sil::FileFlash> slots(flash, device::kSlotBytes);
   const firmware::SlotChoice choice = slots.choose();
   std::uint32_t generation = 0;
-  for (std::size_t k = 0; k < firmware::kSlotCount; ++k) generation = std::max(generation, slots.record(k, false).generation);
+  for (std::size_t k = 0; k < firmware::kSlotCount; ++k)
+    generation = std::max(generation, slots.record(k, false).generation);
   const auto report = [&](const std::optional<wire::DeviceError>& e) {
     if (!e) return;
     std::array<char, 256> text{};
@@ -86,8 +87,7 @@ constexpr std::uint32_t kReplyWindow_us = 1500;
 
 using DynamixelBus = hal::dynamixel::DynamixelJointBus<hal::sil::SerialPortLink>;
 
-void await_bus(const hal::sil::SerialPortLink& leader, const hal::sil::SerialPortLink& follower,
-               int timeout_ns) {
+void await_bus(const hal::sil::SerialPortLink& leader, const hal::sil::SerialPortLink& follower, int timeout_ns) {
   pollfd p[2] = {{leader.fd(), POLLIN, 0}, {follower.fd(), POLLIN, 0}};
   const timespec t{0, timeout_ns};
   ppoll(p, 2, &t, nullptr);
@@ -116,8 +116,10 @@ void ask_for_real_time(const char* who) {
   if (sched_setscheduler(0, SCHED_FIFO, &p) == 0) {
     fmt::print("{}: running at real-time priority (SCHED_FIFO 50)\n", who);
   } else {
-    fmt::print("{}: no real-time priority ({}); periods may be missed on a busy machine: run as root or set an "
-               "rtprio limit\n", who, std::strerror(errno));
+    fmt::print(
+        "{}: no real-time priority ({}); periods may be missed on a busy machine: run as root or set an "
+        "rtprio limit\n",
+        who, std::strerror(errno));
   }
 }
 
@@ -140,7 +142,10 @@ int run_dynamixel(const std::string& leader_path, const std::string& follower_pa
       bus.poll(clock.now_us());
     }
   };
-  return with_link(can_interface, [&](auto& link, int fd) { return device::run_device(bus, begin, [] {}, link, fd, parts); });
+  return with_link(can_interface, [&](auto& link, int fd) {
+    return device::run_device(
+        bus, begin, [] {}, link, fd, parts);
+  });
 }
 
 }  // namespace
@@ -157,7 +162,8 @@ int main(int argc, char** argv) {
   app.add_option("--plant", plant,
                  "the arms: mujoco (the SIL world), model (the identified joint model) or dynamixel (two servo buses)")
       ->check(CLI::IsMember({"mujoco", "model", "dynamixel"}));
-  app.add_option("--leader-bus", leader_bus, "with --plant dynamixel: the leader arm's serial port (e.g. /dev/ttyUSB0)");
+  app.add_option("--leader-bus", leader_bus,
+                 "with --plant dynamixel: the leader arm's serial port (e.g. /dev/ttyUSB0)");
   app.add_option("--follower-bus", follower_bus, "with --plant dynamixel: the follower arm's serial port");
   app.add_option("--baud", baud, "with --plant dynamixel: the buses' baud rate (the CRANE-X7's: 3000000)");
   app.add_option("--storage", storage, "keep the weight slots in this file (default: memory)");
@@ -183,8 +189,10 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < kJointCount; ++i) start[i] = static_cast<float>(kRestPose[i]);
       hal::model::ModelJointBus bus(config.leader, config.follower, start, crane_x7::kControlPeriod_s);
       const device::DeviceParts parts{flash, config, seconds, g_stop};
-      return with_link(can_interface,
-                       [&](auto& link, int fd) { return device::run_device(bus, [](auto&) {}, [] {}, link, fd, parts); });
+      return with_link(can_interface, [&](auto& link, int fd) {
+        return device::run_device(
+            bus, [](auto&) {}, [] {}, link, fd, parts);
+      });
     }
     if (plant == "dynamixel") {
       // The SIL world's identified arms: the controller as the SIL and the emulated servos
@@ -203,8 +211,10 @@ int main(int argc, char** argv) {
       bus.advance(crane_x7::kControlPeriod_s,
                   [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
     };
-    return with_link(can_interface,
-                     [&](auto& link, int fd) { return device::run_device(bus, [](auto&) {}, advance, link, fd, parts); });
+    return with_link(can_interface, [&](auto& link, int fd) {
+      return device::run_device(
+          bus, [](auto&) {}, advance, link, fd, parts);
+    });
   } catch (const std::exception& e) {
     fmt::print(stderr, "turner-device: {}\n", e.what());
     return 1;

@@ -42,20 +42,23 @@ struct Tally {
     worst_rms = std::max(worst_rms, sil::theta_rms_difference(sil.follower, dxl.follower));
   }
   void print(const char* what) const {
-    fmt::print("{}: {} episodes, same success {} of {}; both successful {}; |t_f difference| over {} timed: mean {:.1f} ms, "
-               "max {:.1f} ms; follower θ RMS difference max {:.4f} rad\n",
-               what, episodes, same_success, episodes, both_success, timed, timed ? 1000.0 * sum_dt / timed : 0.0,
-               1000.0 * worst_dt, worst_rms);
+    fmt::print(
+        "{}: {} episodes, same success {} of {}; both successful {}; |t_f difference| over {} timed: mean {:.1f} ms, "
+        "max {:.1f} ms; follower θ RMS difference max {:.4f} rad\n",
+        what, episodes, same_success, episodes, both_success, timed, timed ? 1000.0 * sum_dt / timed : 0.0,
+        1000.0 * worst_dt, worst_rms);
   }
 };
 
 std::string tf(const dataset::Episode& e) {
-  return e.measured_completion_time_s >= 0 ? fmt::format("{:6.3f}", e.measured_completion_time_s) : std::string("     -");
+  return e.measured_completion_time_s >= 0 ? fmt::format("{:6.3f}", e.measured_completion_time_s)
+                                           : std::string("     -");
 }
 
 void line(const dataset::Episode& sil, const dataset::Episode& dxl, const char* other = "Dynamixel") {
-  fmt::print("  {:<28} SIL {} t_f {}   {} {} t_f {}   θ RMS {:.4f} rad\n", sil.id, sil.success ? "ok  " : "fail", tf(sil),
-             other, dxl.success ? "ok  " : "fail", tf(dxl), sil::theta_rms_difference(sil.follower, dxl.follower));
+  fmt::print("  {:<28} SIL {} t_f {}   {} {} t_f {}   θ RMS {:.4f} rad\n", sil.id, sil.success ? "ok  " : "fail",
+             tf(sil), other, dxl.success ? "ok  " : "fail", tf(dxl),
+             sil::theta_rms_difference(sil.follower, dxl.follower));
   std::fflush(stdout);
 }
 
@@ -90,7 +93,8 @@ void run(const Options& o) {
   const std::vector<std::uint8_t> blob = nn_host::read_file(o.model);
   const auto view = nn::parse_model_blob(blob);
   if (!view) throw std::invalid_argument(o.model + " is not a model blob turner can read");
-  const auto path = view->scheme == nn::blob::Scheme::float32 ? sil::InferencePath::float32 : sil::InferencePath::fixed_point;
+  const auto path =
+      view->scheme == nn::blob::Scheme::float32 ? sil::InferencePath::float32 : sil::InferencePath::fixed_point;
   Tally trials, perturbed_trials, stepped_trials;
   int sil_successes = 0, dxl_successes = 0, perturbed_successes = 0, stepped_successes = 0;
   for (const double mass : {0.03, 0.09}) {
@@ -99,7 +103,8 @@ void run(const Options& o) {
     std::vector<sil::AutonomousSpec> specs;
     for (int p = 0; p < 9; ++p) {
       for (const double T : o.trial_times) {
-        sil::AutonomousSpec s = selfsup::to_spec(selfsup::plan_trial("check", {static_cast<sil::GridPosition>(p), T, object}, 1), o.seed);
+        sil::AutonomousSpec s =
+            selfsup::to_spec(selfsup::plan_trial("check", {static_cast<sil::GridPosition>(p), T, object}, 1), o.seed);
         std::replace(s.id.begin(), s.id.end(), '/', '-');
         specs.push_back(s);
       }
@@ -128,7 +133,8 @@ void run(const Options& o) {
     // Dynamixel path must reproduce if its protocol, units and emulation are exact.
     std::vector<sil::AutonomousOutcome> stepped;
     {
-      sil::AutonomousDevice device(session, path, view->dims, sil::JointPath::sil, sil::crane_x7_servos_in_current_steps());
+      sil::AutonomousDevice device(session, path, view->dims, sil::JointPath::sil,
+                                   sil::crane_x7_servos_in_current_steps());
       device.flash(blob);
       for (const auto& s : specs) stepped.push_back(device.run(s));
     }
@@ -155,8 +161,9 @@ void run(const Options& o) {
   stepped_trials.print("Dynamixel against the SIL bus in the servos' 2.69 mA current steps");
   fmt::print("  successes: SIL in current steps {} of {}\n", stepped_successes, stepped_trials.episodes);
   if (o.perturbation > 0.0) {
-    perturbed_trials.print(fmt::format("the same trials, SIL with the torque constant {:+.1f} % off, against SIL",
-                                       100.0 * o.perturbation).c_str());
+    perturbed_trials.print(
+        fmt::format("the same trials, SIL with the torque constant {:+.1f} % off, against SIL", 100.0 * o.perturbation)
+            .c_str());
     fmt::print("  successes: perturbed {} of {}\n", perturbed_successes, perturbed_trials.episodes);
   }
   fmt::print("worst bus cycle the firmware measured over the pseudo-terminals: {} us\n", worst_cycle);
@@ -166,12 +173,15 @@ void run(const Options& o) {
 
 void add_dynamixel_check_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("dynamixel-check",
-                                     "Run demonstrations (and a model's autonomous trials) through the SIL joint bus and "
-                                     "through the Dynamixel driver against emulated servos, and compare");
-  cmd->add_option("--model", o->model, "also run this model blob's autonomous trials (9 positions x --times x 2 masses)")
+  CLI::App* cmd =
+      app.add_subcommand("dynamixel-check",
+                         "Run demonstrations (and a model's autonomous trials) through the SIL joint bus and "
+                         "through the Dynamixel driver against emulated servos, and compare");
+  cmd->add_option("--model", o->model,
+                  "also run this model blob's autonomous trials (9 positions x --times x 2 masses)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--demonstrations", o->demonstrations, "how many of the paper's 48 demonstrations")->capture_default_str();
+  cmd->add_option("--demonstrations", o->demonstrations, "how many of the paper's 48 demonstrations")
+      ->capture_default_str();
   cmd->add_option("--times", o->trial_times, "commanded completion times of the trials [s]")->capture_default_str();
   cmd->add_option("--seed", o->seed, "the demonstration set's and trials' seed")->capture_default_str();
   cmd->add_option("--perturbation", o->perturbation,

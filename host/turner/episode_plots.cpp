@@ -39,20 +39,23 @@ std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& e
     if (!out) throw std::runtime_error("cannot write " + data.string());
     for (std::size_t k = 0; k < e.leader.size(); ++k) {
       out << static_cast<double>(k) / e.rate_hz;
-      for (const std::size_t i : {0u, 1u, 3u, 4u, 5u, 6u}) out << ' ' << e.leader[k].theta[i] << ' ' << e.follower[k].theta[i];
+      for (const std::size_t i : {0u, 1u, 3u, 4u, 5u, 6u})
+        out << ' ' << e.leader[k].theta[i] << ' ' << e.follower[k].theta[i];
       out << ' ' << e.follower[k].tau[1] << '\n';
     }
   }
   const std::filesystem::path joints = folder / (stem + "_joints.png");
   const std::filesystem::path torque = folder / (stem + "_tau2.png");
   std::string script = fmt::format(
-      "set terminal png size 1200,900\nset output '{}'\nset multiplot layout 3,2 title '{}: leader (solid) and follower "
+      "set terminal png size 1200,900\nset output '{}'\nset multiplot layout 3,2 title '{}: leader (solid) and "
+      "follower "
       "(dashed) joint angles'\nset grid\nset xlabel 't [s]'\nset ylabel 'rad'\n",
       joints.string(), e.id);
   const char* names[] = {"theta1", "theta2", "theta4", "theta5", "theta6", "theta7"};
   for (int j = 0; j < 6; ++j) {
-    script += fmt::format("set title '{}'\nplot '{}' u 1:{} w l lw 2 t 'leader', '' u 1:{} w l dt 2 lw 2 t 'follower'\n",
-                          names[j], data.string(), 2 + 2 * j, 3 + 2 * j);
+    script +=
+        fmt::format("set title '{}'\nplot '{}' u 1:{} w l lw 2 t 'leader', '' u 1:{} w l dt 2 lw 2 t 'follower'\n",
+                    names[j], data.string(), 2 + 2 * j, 3 + 2 * j);
   }
   script += "unset multiplot\n";
   script += fmt::format(
@@ -60,11 +63,14 @@ std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& e
       "set xlabel 't [s]'\nset ylabel 'N m'\n",
       torque.string(), e.id);
   if (e.measured_completion_time_s >= 0.0) {
-    script += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead lc rgb 'red'\nset label 't_f = {0:.3f} s' at {0},graph 0.92 offset 1,0\n",
-                          e.measured_completion_time_s);
+    script += fmt::format(
+        "set arrow from {0},graph 0 to {0},graph 1 nohead lc rgb 'red'\nset label 't_f = {0:.3f} s' at {0},graph 0.92 "
+        "offset 1,0\n",
+        e.measured_completion_time_s);
   }
-  script += fmt::format("plot '{}' u 1:14 w l lw 2 t 'tau_res,2', 1.2 w l dt 2 t '+1.2 N m', -1.2 w l dt 2 t '-1.2 N m'\n",
-                        data.string());
+  script +=
+      fmt::format("plot '{}' u 1:14 w l lw 2 t 'tau_res,2', 1.2 w l dt 2 t '+1.2 N m', -1.2 w l dt 2 t '-1.2 N m'\n",
+                  data.string());
   run_gnuplot(script);
   std::filesystem::remove(data);
   std::vector<std::filesystem::path> written = {joints, torque};

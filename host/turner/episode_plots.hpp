@@ -12,6 +12,7 @@ namespace turner::cli {
 
 // Returns the files written. Throws std::runtime_error when gnuplot is missing (install
 // gnuplot-nox) or fails.
-std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& episode, const std::filesystem::path& folder);
+std::vector<std::filesystem::path> write_episode_plots(const dataset::Episode& episode,
+                                                       const std::filesystem::path& folder);
 
 }  // namespace turner::cli

@@ -29,8 +29,9 @@ void run(const LogsOptions& o) {
   if (!(o.seconds > 0.0)) throw std::invalid_argument("--seconds must be positive");
   const bool with_leader = o.mode == "teleop" || o.mode == "autonomous";
   if (!o.link.can.empty() && with_leader && o.decimation == 1) {
-    fmt::print(stderr, "warning: both arms at 500 Hz take 89 % of a 1 Mbit/s CAN bus (108 % with worst-case bit "
-                       "stuffing); --decimation 2 halves that\n");
+    fmt::print(stderr,
+               "warning: both arms at 500 Hz take 89 % of a 1 Mbit/s CAN bus (108 % with worst-case bit "
+               "stuffing); --decimation 2 halves that\n");
   }
   DeviceSession s = open_session(o.link);
   link::TelemetryRecorder recorder;
@@ -44,7 +45,10 @@ void run(const LogsOptions& o) {
   const wire::Status before = s.client->status();
   // The mode first, then the stream: a sample sent between the two would belong to the mode
   // before (an idle sample without the leader at the head of a teleop episode).
-  if (!o.mode.empty()) s.client->set_mode(o.mode == "teleop" ? wire::Mode::teleop : o.mode == "autonomous" ? wire::Mode::autonomous : wire::Mode::idle);
+  if (!o.mode.empty())
+    s.client->set_mode(o.mode == "teleop"       ? wire::Mode::teleop
+                       : o.mode == "autonomous" ? wire::Mode::autonomous
+                                                : wire::Mode::idle);
   s.client->set_telemetry(static_cast<std::uint16_t>(o.decimation));
   const double rate_hz = 500.0 / o.decimation;
   fmt::print("recording {} s of telemetry at {} Hz from the {} device on {}\n", o.seconds, rate_hz,
@@ -69,9 +73,10 @@ void run(const LogsOptions& o) {
   const std::string id = o.id.empty() ? std::filesystem::path(o.out).stem().string() : o.id;
   dataset::write_episode(recorder.episode(id, rate_hz, task, o.mode == "autonomous"), o.out);
   const long long lost = static_cast<long long>(sent) - static_cast<long long>(recorder.samples());
-  fmt::print("recorded {} samples ({} with the leader): the device sent {} and dropped {}; {} lost on the link, {} "
-             "gaps in the sequence\n",
-             recorder.samples(), recorder.with_leader(), sent, dropped, lost, recorder.lost());
+  fmt::print(
+      "recorded {} samples ({} with the leader): the device sent {} and dropped {}; {} lost on the link, {} "
+      "gaps in the sequence\n",
+      recorder.samples(), recorder.with_leader(), sent, dropped, lost, recorder.lost());
   fmt::print("wrote {}\n", o.out);
   if (after.mode == wire::Mode::safe) {
     fmt::print("the device is in SAFE: {} ('turner mode idle' clears it)\n", wire::safe_reason_text(after.safe_reason));

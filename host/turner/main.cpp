@@ -1,23 +1,23 @@
 // turner: the host tool of the system: simulations, demonstrations, training and the device.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <stdexcept>
 
+#include "dynamixel_check_command.hpp"
 #include "flash_command.hpp"
 #include "logs_command.hpp"
 #include "mode_command.hpp"
 #include "model_command.hpp"
 #include "quantize_command.hpp"
-#include "trial_command.hpp"
 #include "selfsup_command.hpp"
-#include "sil_commands.hpp"
-#include "dynamixel_check_command.hpp"
 #include "servo_emulator_command.hpp"
+#include "sil_commands.hpp"
 #include "status_command.hpp"
 #include "teleop_rig_command.hpp"
 #include "train_command.hpp"
+#include "trial_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"turner: learning fast nonprehensile manipulation with bilateral control, on a CRANE-X7 pair"};

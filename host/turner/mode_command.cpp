@@ -35,9 +35,10 @@ void run(const ModeOptions& o) {
   const wire::Status st = s.client->status();
   fmt::print("device on {} is now in {}\n", s.transport->name(), wire::mode_name(st.mode));
   if (mode == wire::Mode::autonomous) {
-    fmt::print("autonomous needs a live link: with no packet for {} ms the device enters SAFE; "
-               "'turner logs --mode autonomous' runs and records while keeping it\n",
-               firmware::kLinkTimeoutTicks * firmware::kPeriod_ms);
+    fmt::print(
+        "autonomous needs a live link: with no packet for {} ms the device enters SAFE; "
+        "'turner logs --mode autonomous' runs and records while keeping it\n",
+        firmware::kLinkTimeoutTicks * firmware::kPeriod_ms);
   }
 }
 

@@ -41,8 +41,8 @@ void info(const std::string& path) {
              v.provenance.source.data(), v.provenance.dataset_hash, v.provenance.seed, v.provenance.epochs,
              v.provenance.validation_loss);
   const nn::SelfTestResult t = model.self_test();
-  fmt::print("  self-test  {} steps, max error {:.3g} (tolerance {:.3g}, normalised units): {}\n", t.steps,
-             t.max_error, v.test.tolerance, t.passed ? "passed" : "FAILED");
+  fmt::print("  self-test  {} steps, max error {:.3g} (tolerance {:.3g}, normalised units): {}\n", t.steps, t.max_error,
+             v.test.tolerance, t.passed ? "passed" : "FAILED");
   if (!t.passed) throw std::runtime_error("the model's self-test failed: do not load it on a device");
 }
 

@@ -18,12 +18,14 @@ void print_leader_prediction(nn_host::LoadedModel& model, const std::vector<nn_h
   constexpr std::size_t J = nn::kLearnedJointCount, L = nn::kFedBackOutputs;
   for (std::size_t k = 0; k < J; ++k) {
     fmt::print("  theta{}  {:>11.4f}  {:>12.4f}  {:>9.4f}  {:>11.4f}  {:>12.4f}  {:>9.4f}\n", nn::kLearnedJoints[k],
-               recorded.physical[L + k].rms(), recorded.physical[L + J + k].rms(), recorded.physical[L + 2 * J + k].rms(),
-               fed_back.physical[L + k].rms(), fed_back.physical[L + J + k].rms(), fed_back.physical[L + 2 * J + k].rms());
+               recorded.physical[L + k].rms(), recorded.physical[L + J + k].rms(),
+               recorded.physical[L + 2 * J + k].rms(), fed_back.physical[L + k].rms(),
+               fed_back.physical[L + J + k].rms(), fed_back.physical[L + 2 * J + k].rms());
   }
-  fmt::print("  leader outputs, normalised units: RMS {:.4f}, max {:.4f} (recorded); RMS {:.4f}, max {:.4f} (fed back)\n",
-             recorded.leader_normalised.rms(), recorded.leader_normalised.max, fed_back.leader_normalised.rms(),
-             fed_back.leader_normalised.max);
+  fmt::print(
+      "  leader outputs, normalised units: RMS {:.4f}, max {:.4f} (recorded); RMS {:.4f}, max {:.4f} (fed back)\n",
+      recorded.leader_normalised.rms(), recorded.leader_normalised.max, fed_back.leader_normalised.rms(),
+      fed_back.leader_normalised.max);
 }
 
 }  // namespace turner::cli

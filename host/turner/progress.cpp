@@ -9,7 +9,10 @@
 namespace turner::cli {
 
 Progress::Progress(std::string label, std::size_t total)
-    : label_(std::move(label)), total_(total), start_(std::chrono::steady_clock::now()), terminal_(isatty(fileno(stderr)) != 0) {}
+    : label_(std::move(label)),
+      total_(total),
+      start_(std::chrono::steady_clock::now()),
+      terminal_(isatty(fileno(stderr)) != 0) {}
 
 void Progress::update(std::size_t done) {
   // Work already done when the bar started (a resumed stage) does not count toward the rate.
@@ -25,8 +28,8 @@ void Progress::update(std::size_t done) {
   const int filled = static_cast<int>(fraction * width);
   const std::size_t now = done - std::min(done, *baseline_);
   const double left = now > 0 ? elapsed * static_cast<double>(total_ - done) / static_cast<double>(now) : 0.0;
-  fmt::print(stderr, "{}{} [{}{}] {}/{} {:.0f} s elapsed, {}{}", terminal_ ? "\r" : "", label_, std::string(filled, '#'),
-             std::string(width - filled, ' '), done, total_, elapsed,
+  fmt::print(stderr, "{}{} [{}{}] {}/{} {:.0f} s elapsed, {}{}", terminal_ ? "\r" : "", label_,
+             std::string(filled, '#'), std::string(width - filled, ' '), done, total_, elapsed,
              now > 0 ? fmt::format("{:.0f} s left", left) : std::string("estimating"), terminal_ ? "   " : "\n");
   std::fflush(stderr);
 }

@@ -43,9 +43,10 @@ void run(const Options& o) {
              float_model.bytes().size(), self_test.passed ? "passed" : "FAILED", self_test.steps);
   const auto episodes = nn_host::whole_episodes(data.validation);
   const nn_host::ErrorStats diff = nn_host::agreement(fixed_model, float_model, episodes);
-  fmt::print("fixed point vs float on the {} validation episodes, recorded inputs ({} outputs): max |error| {:.2e}, "
-             "RMS {:.2e} (normalised units)\n",
-             episodes.size(), diff.count, diff.max, diff.rms());
+  fmt::print(
+      "fixed point vs float on the {} validation episodes, recorded inputs ({} outputs): max |error| {:.2e}, "
+      "RMS {:.2e} (normalised units)\n",
+      episodes.size(), diff.count, diff.max, diff.rms());
   print_leader_prediction(fixed_model, episodes, "\nfixed-point model, validation demonstrations");
 }
 
@@ -54,7 +55,9 @@ void run(const Options& o) {
 void add_quantize_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("quantize", "Quantise a float model blob to int8 weights / int16 state");
-  cmd->add_option("model", o->model, "float model blob written by `turner train`")->required()->check(CLI::ExistingFile);
+  cmd->add_option("model", o->model, "float model blob written by `turner train`")
+      ->required()
+      ->check(CLI::ExistingFile);
   o->source.add_options(*cmd);
   cmd->add_option("--out", o->out, "the fixed-point model blob to write")->required();
   cmd->callback([o] { run(*o); });

@@ -58,7 +58,9 @@ void run(const Options& o) {
   if (o.offset_noise) s.protocol.offset_noise = *o.offset_noise;
   if (o.yaw_spread) s.protocol.yaw_spread_rad = *o.yaw_spread;
   // An epoch count from the command line: patience half of it.
-  const auto length = [](std::size_t epochs) { return selfsup::TrainingLength{epochs, std::max<std::size_t>(1, epochs / 2)}; };
+  const auto length = [](std::size_t epochs) {
+    return selfsup::TrainingLength{epochs, std::max<std::size_t>(1, epochs / 2)};
+  };
   if (o.fine_tune_epochs) s.protocol.fine_tune = s.protocol.round2_fine_tune = length(*o.fine_tune_epochs);
   if (o.round2_epochs) s.protocol.round2_fine_tune = length(*o.round2_epochs);
   if (o.fine_tune_rate) s.protocol.fine_tune_learning_rate = *o.fine_tune_rate;
@@ -94,16 +96,18 @@ void run(const Options& o) {
     fmt::print("{}\n", text);
     std::fflush(stdout);
   };
-  fmt::print("turner selfsup: preset {}, S2SM {} x {}, {} threads, run folder {}{}\n", s.protocol.preset, s.protocol.layers,
-             s.protocol.units, s.threads, s.folder.string(),
+  fmt::print("turner selfsup: preset {}, S2SM {} x {}, {} threads, run folder {}{}\n", s.protocol.preset,
+             s.protocol.layers, s.protocol.units, s.threads, s.folder.string(),
              s.shard.whole() ? "" : fmt::format(", shard {}/{}", s.shard.index, s.shard.count));
   const bool done = selfsup::run_selfsup(s, e);
   const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
   if (done) {
     fmt::print("done in {:.1f} min; report: {}\n", minutes, (s.folder / "report" / "report.md").string());
   } else {
-    fmt::print("shard part done in {:.1f} min: merge the shards' folders into each (turner selfsup-merge) and run the "
-               "shards again; repeat until the run reports done\n", minutes);
+    fmt::print(
+        "shard part done in {:.1f} min: merge the shards' folders into each (turner selfsup-merge) and run the "
+        "shards again; repeat until the run reports done\n",
+        minutes);
   }
 }
 
@@ -147,9 +151,10 @@ void evaluate(const EvaluateOptions& o) {
       ++timed;
     }
   }
-  fmt::print("{}: {} of {} trials successful ({:.1f} %), mean t_f - T {:+.2f} s over {} timed successes; results in {}\n",
-             o.model, successes, r.by_id.size(), 100.0 * successes / std::max<std::size_t>(1, r.by_id.size()),
-             timed > 0 ? error / timed : 0.0, timed, selfsup::stage_folder(o.out, b.stage).string());
+  fmt::print(
+      "{}: {} of {} trials successful ({:.1f} %), mean t_f - T {:+.2f} s over {} timed successes; results in {}\n",
+      o.model, successes, r.by_id.size(), 100.0 * successes / std::max<std::size_t>(1, r.by_id.size()),
+      timed > 0 ? error / timed : 0.0, timed, selfsup::stage_folder(o.out, b.stage).string());
 }
 
 }  // namespace
@@ -159,22 +164,26 @@ void add_selfsup_commands(CLI::App& app) {
   CLI::App* ev = app.add_subcommand("evaluate", "Evaluate one model blob on the paper's grid of autonomous SIL trials");
   ev->add_option("model", e->model, "model blob")->required()->check(CLI::ExistingFile);
   ev->add_option("--out", e->out, "folder for the results (resumable)")->required();
-  ev->add_option("--preset", e->preset, "grid of this preset")->check(CLI::IsMember({"embedded", "paper", "quick"}))->capture_default_str();
+  ev->add_option("--preset", e->preset, "grid of this preset")
+      ->check(CLI::IsMember({"embedded", "paper", "quick"}))
+      ->capture_default_str();
   ev->add_option("--trials", e->trials, "trials per pattern (default: the preset's)")->check(CLI::PositiveNumber);
   ev->add_option("--threads", e->threads, "threads")->check(CLI::Range(1, 64))->capture_default_str();
   ev->add_option("--seed", e->seed, "placement seed")->capture_default_str();
   ev->callback([e] { evaluate(*e); });
 
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("selfsup", "The self-supervised loop end to end: train, autonomous trials, "
-                                                "collect successes, fine-tune, evaluate, report (resumable)");
+  CLI::App* cmd = app.add_subcommand("selfsup",
+                                     "The self-supervised loop end to end: train, autonomous trials, "
+                                     "collect successes, fine-tune, evaluate, report (resumable)");
   cmd->add_option("--out", o->out, "run folder (an interrupted run continues where it stopped)")->capture_default_str();
   cmd->add_option("--preset", o->preset, "embedded (2 x 128, the default), paper (8 x 200, long) or quick")
       ->check(CLI::IsMember({"embedded", "paper", "quick"}))
       ->capture_default_str();
   cmd->add_flag("--quick", o->quick, "a small grid and short training for a first look (= --preset quick)");
-  cmd->add_option("--threads", o->threads, "trial and training threads (results depend on the thread count only "
-                                           "through training)")
+  cmd->add_option("--threads", o->threads,
+                  "trial and training threads (results depend on the thread count only "
+                  "through training)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--shard", o->shard, "i/N: run only every N-th trial of the next trial stage, then stop");
@@ -199,7 +208,8 @@ void add_selfsup_commands(CLI::App& app) {
   cmd->add_option("--round2-epochs", o->round2_epochs,
                   "epochs of round 2's fine-tuning (default: the preset's, 12 for embedded; patience half of it)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--fine-tune-rate", o->fine_tune_rate, "Adam's learning rate in each fine-tuning (default: the preset's)")
+  cmd->add_option("--fine-tune-rate", o->fine_tune_rate,
+                  "Adam's learning rate in each fine-tuning (default: the preset's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--equal-sequences", o->equal_sequences,
                   "fine-tuning: every sequence's loss counts alike, whatever its length (true/false; default: the "

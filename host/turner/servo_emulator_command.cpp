@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "turner/hal/sil/pty_link.hpp"
-#include "turner/sil/scene.hpp"
 #include "turner/hal/dynamixel/emulated_servos.hpp"
+#include "turner/hal/sil/pty_link.hpp"
 #include "turner/sil/dynamixel_rig.hpp"
+#include "turner/sil/scene.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 
 namespace turner::cli {
@@ -50,9 +50,10 @@ Fault parse_fault(const std::string& text) {
   static const std::regex form(R"((leader|follower):([1-8]):([a-z]+)@([0-9.]+))");
   std::smatch m;
   if (!std::regex_match(text, m, form) || (m[3] != "silent" && m[3] != "late" && hardware_bits(m[3]) == 0)) {
-    throw std::invalid_argument("fault '" + text +
-                                "' is not ARM:JOINT:KIND@SECONDS (ARM leader or follower, JOINT 1-8, KIND silent, late, "
-                                "overload, overheating, shock, encoder or voltage), e.g. follower:4:silent@2.5");
+    throw std::invalid_argument(
+        "fault '" + text +
+        "' is not ARM:JOINT:KIND@SECONDS (ARM leader or follower, JOINT 1-8, KIND silent, late, "
+        "overload, overheating, shock, encoder or voltage), e.g. follower:4:silent@2.5");
   }
   Fault f;
   f.arm = m[1] == "leader" ? hal::Arm::leader : hal::Arm::follower;
@@ -106,8 +107,8 @@ int run(const Options& o) {
     link_path(o.links, "leader", leader->pty.path());
     link_path(o.links, "follower", follower->pty.path());
   }
-  fmt::print("turner servo-emulator: leader bus on {}, follower bus on {} (Protocol 2.0, IDs 2-9)\n", leader->pty.path(),
-             follower->pty.path());
+  fmt::print("turner servo-emulator: leader bus on {}, follower bus on {} (Protocol 2.0, IDs 2-9)\n",
+             leader->pty.path(), follower->pty.path());
   std::fflush(stdout);
   // The servos answer within the firmware's period even on a busy machine, where allowed.
   sched_param priority{};
@@ -149,7 +150,8 @@ int run(const Options& o) {
     }
     // The plant moves one period per period the firmware drove (both arms' Sync Writes), and
     // on by itself when it is not driven, so that time does not stop with the firmware.
-    const bool driven = leader->servos.sync_writes() > leader->writes_seen && follower->servos.sync_writes() > follower->writes_seen;
+    const bool driven =
+        leader->servos.sync_writes() > leader->writes_seen && follower->servos.sync_writes() > follower->writes_seen;
     const bool idle_too_long = Clock::now() - last_step > std::chrono::milliseconds(4);
     if (!driven && !idle_too_long) continue;
     leader->writes_seen = leader->servos.sync_writes();
@@ -158,16 +160,20 @@ int run(const Options& o) {
       if (f.done || world.time() < f.at_s) continue;
       f.done = true;
       hal::dynamixel::EmulatedServos& s = (f.arm == hal::Arm::leader ? leader : follower)->servos;
-      if (f.kind == "silent") s.set_silent(f.joint_index, true);
-      else if (f.kind == "late") s.set_late(f.joint_index, true);
-      else s.raise_hardware_error(f.joint_index, hardware_bits(f.kind));
-      fmt::print("turner servo-emulator: {} joint {} {} at {:.3f} s\n", f.arm == hal::Arm::leader ? "leader" : "follower",
-                 f.joint_index + 1, f.kind, world.time());
+      if (f.kind == "silent")
+        s.set_silent(f.joint_index, true);
+      else if (f.kind == "late")
+        s.set_late(f.joint_index, true);
+      else
+        s.raise_hardware_error(f.joint_index, hardware_bits(f.kind));
+      fmt::print("turner servo-emulator: {} joint {} {} at {:.3f} s\n",
+                 f.arm == hal::Arm::leader ? "leader" : "follower", f.joint_index + 1, f.kind, world.time());
       std::fflush(stdout);
     }
     plant.write_torques(hal::Arm::leader, leader->servos.goal_torque());
     plant.write_torques(hal::Arm::follower, follower->servos.goal_torque());
-    plant.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+    plant.advance(kPeriod_s,
+                  [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
     present();
     // Held replies of late servos come after the period they answered.
     leader->servos.release_late();

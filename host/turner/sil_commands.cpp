@@ -61,17 +61,20 @@ void collect(const CollectOptions& o) {
       ++against_truth;
     }
     if (e.truth && e.truth->turner_tray_contact_s >= 0.0) {
-      worst_turner_error = std::max(worst_turner_error, std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s));
+      worst_turner_error =
+          std::max(worst_turner_error, std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s));
     }
   }
   fmt::print("{} demonstrations in {} ({} successful), manifest {}/{}\n", manifest.entries().size(), o.out, successes,
              o.out, dataset::Manifest::kFileName);
   if (timed > 0) {
     const double mean = sum_signed_error / timed;
-    fmt::print("t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
-               mean, sum_squared_error / timed - mean * mean);
-    fmt::print("t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms, {} of {} within 20 ms\n",
-               1000.0 * worst_truth_error, within_20ms, against_truth);
+    fmt::print(
+        "t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
+        mean, sum_squared_error / timed - mean * mean);
+    fmt::print(
+        "t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms, {} of {} within 20 ms\n",
+        1000.0 * worst_truth_error, within_20ms, against_truth);
     fmt::print("t_f against the turner's first tray contact: max |error| {:.1f} ms\n", 1000.0 * worst_turner_error);
   }
 }
@@ -111,12 +114,14 @@ void survey(const SurveyCommandOptions& o) {
   s.seed = o.seed;
   s.threads = o.threads;
   if (o.replay_from > 0.0) s.replay_from_T_s = o.replay_from;
-  const std::size_t total = s.positions.size() * s.times_s.size() * s.masses_kg.size() * static_cast<std::size_t>(s.trials);
+  const std::size_t total =
+      s.positions.size() * s.times_s.size() * s.masses_kg.size() * static_cast<std::size_t>(s.trials);
   Progress bar(s.replay_from_T_s ? "replays" : "trials", total);
   const auto trials = sil::survey(s, [&](std::size_t done, std::size_t) { bar.update(done); });
   bar.finish();
 
-  if (s.replay_from_T_s) fmt::print("Leader paths of T = {:g} s demonstrations, replayed time-compressed.\n", o.replay_from);
+  if (s.replay_from_T_s)
+    fmt::print("Leader paths of T = {:g} s demonstrations, replayed time-compressed.\n", o.replay_from);
   fmt::print("success by the tray image (trials: {}):\n  T [s] ", s.trials * static_cast<int>(s.masses_kg.size()));
   for (const auto p : s.positions) fmt::print("{:>12}", sil::position_name(p));
   fmt::print("\n");
@@ -136,9 +141,11 @@ void survey(const SurveyCommandOptions& o) {
         const double e = std::abs(signed_error);
         // Item of the world's fidelity: each success's t_f within 20 ms of the true contact.
         if (e > 0.020) {
-          fmt::print("  t_f {:+.0f} ms from the first tray contact: {} T={:g} s {:.0f} g trial {} (t_f {:.3f} s, contact {:.3f} s)\n",
-                     1000.0 * signed_error, sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
-                     t.completion_time_s, t.tray_contact_s);
+          fmt::print(
+              "  t_f {:+.0f} ms from the first tray contact: {} T={:g} s {:.0f} g trial {} (t_f {:.3f} s, contact "
+              "{:.3f} s)\n",
+              1000.0 * signed_error, sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
+              t.completion_time_s, t.tray_contact_s);
         }
         worst_time_error = std::max(worst_time_error, e);
         sum_time_error += e;
@@ -153,7 +160,8 @@ void survey(const SurveyCommandOptions& o) {
       ++disagreements;
       fmt::print("  disagreement: {} T={:g} s {:.0f} g trial {}: the tray image says {}, the simulation {}\n",
                  sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
-                 t.success_vision ? "success" : "failure", t.success_truth ? "resting on the tray" : "not resting on the tray");
+                 t.success_vision ? "success" : "failure",
+                 t.success_truth ? "resting on the tray" : "not resting on the tray");
     }
     worst_position_error = std::max(worst_position_error, t.position_error_m);
   }
@@ -165,7 +173,8 @@ void survey(const SurveyCommandOptions& o) {
     }
     fmt::print("\n");
   }
-  fmt::print("overall {}/{} = {:.1f} %\n", successes, trials.size(), 100.0 * successes / static_cast<double>(trials.size()));
+  fmt::print("overall {}/{} = {:.1f} %\n", successes, trials.size(),
+             100.0 * successes / static_cast<double>(trials.size()));
   if (!failure_ends.empty()) {
     std::string ends;
     for (const auto& [end, n] : failure_ends) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", end, n);
@@ -174,28 +183,34 @@ void survey(const SurveyCommandOptions& o) {
   fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials\n", disagreements,
              trials.size());
   if (timed > 0) {
-    fmt::print("completion time t_f vs first object-tray contact, successful trials: mean |error| {:.1f} ms, max {:.1f} ms\n",
-               1000.0 * sum_time_error / timed, 1000.0 * worst_time_error);
+    fmt::print(
+        "completion time t_f vs first object-tray contact, successful trials: mean |error| {:.1f} ms, max {:.1f} ms\n",
+        1000.0 * sum_time_error / timed, 1000.0 * worst_time_error);
   }
   fmt::print("position from the start image vs true position: max error {:.2f} mm\n", 1000.0 * worst_position_error);
 }
 
 void show(const std::string& path, const std::string& out) {
   const dataset::Episode e = dataset::read_episode(path);
-  fmt::print("episode {} ({}), {} {:.0f} g\n", e.id, e.source == dataset::EpisodeSource::demonstration ? "demonstration" : "autonomous",
-             e.object, e.mass_kg * 1000.0);
-  fmt::print("  command: x = {:.4f} m, y = {:.4f} m, T = {:.2f} s\n", e.command.x_m, e.command.y_m, e.command.completion_time_s);
+  fmt::print("episode {} ({}), {} {:.0f} g\n", e.id,
+             e.source == dataset::EpisodeSource::demonstration ? "demonstration" : "autonomous", e.object,
+             e.mass_kg * 1000.0);
+  fmt::print("  command: x = {:.4f} m, y = {:.4f} m, T = {:.2f} s\n", e.command.x_m, e.command.y_m,
+             e.command.completion_time_s);
   fmt::print("  {} samples at {:.0f} Hz ({:.2f} s), seed {}\n", e.leader.size(), e.rate_hz,
              static_cast<double>(e.leader.size()) / e.rate_hz, e.seed);
   fmt::print("  success (tray image): {}; completion time t_f: {}\n", e.success ? "yes" : "no",
              e.measured_completion_time_s >= 0.0 ? fmt::format("{:.3f} s", e.measured_completion_time_s) : "not found");
   if (e.truth) {
     const auto when = [](double t_s) { return t_s >= 0.0 ? fmt::format("{:.3f} s", t_s) : std::string("none"); };
-    fmt::print("  simulation: object at ({:.4f}, {:.4f}) m, first tray contact {} (the turner's {}), resting on the tray: {}\n",
-               e.truth->x_m, e.truth->y_m, when(e.truth->object_tray_contact_s), when(e.truth->turner_tray_contact_s),
-               e.truth->object_on_tray ? "yes" : "no");
+    fmt::print(
+        "  simulation: object at ({:.4f}, {:.4f}) m, first tray contact {} (the turner's {}), resting on the tray: "
+        "{}\n",
+        e.truth->x_m, e.truth->y_m, when(e.truth->object_tray_contact_s), when(e.truth->turner_tray_contact_s),
+        e.truth->object_on_tray ? "yes" : "no");
   }
-  const std::filesystem::path folder = out.empty() ? std::filesystem::path(path).parent_path() : std::filesystem::path(out);
+  const std::filesystem::path folder =
+      out.empty() ? std::filesystem::path(path).parent_path() : std::filesystem::path(out);
   for (const auto& written : write_episode_plots(e, folder)) fmt::print("  wrote {}\n", written.string());
 }
 
@@ -206,17 +221,24 @@ void add_sil_commands(CLI::App& app) {
   CLI::App* c = app.add_subcommand("collect", "Record the paper's 48 demonstrations in the SIL world (resumable)");
   c->add_option("--out", collect_options->out, "dataset folder (episodes/ and manifest.json go there)")->required();
   c->add_option("--seed", collect_options->seed, "the demonstrations' seed")->capture_default_str();
-  c->add_option("--threads", collect_options->threads, "trials run at once")->check(CLI::Range(1, 64))->capture_default_str();
+  c->add_option("--threads", collect_options->threads, "trials run at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   c->callback([collect_options] { collect(*collect_options); });
 
   auto survey_options = std::make_shared<SurveyCommandOptions>();
-  CLI::App* s = app.add_subcommand("survey", "Run the SIL operator over positions and completion times and report success");
+  CLI::App* s =
+      app.add_subcommand("survey", "Run the SIL operator over positions and completion times and report success");
   s->add_option("--positions", survey_options->positions, "grid positions, or all")->capture_default_str();
   s->add_option("--times", survey_options->times, "commanded completion times [s]")->capture_default_str();
   s->add_option("--masses", survey_options->masses_g, "pancake masses [g]")->capture_default_str();
-  s->add_option("--trials", survey_options->trials, "trials per condition")->check(CLI::Range(1, 100))->capture_default_str();
+  s->add_option("--trials", survey_options->trials, "trials per condition")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   s->add_option("--seed", survey_options->seed, "seed")->capture_default_str();
-  s->add_option("--threads", survey_options->threads, "trials run at once")->check(CLI::Range(1, 64))->capture_default_str();
+  s->add_option("--threads", survey_options->threads, "trials run at once")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   s->add_option("--replay-from", survey_options->replay_from,
                 "replay the leader path of a demonstration made at this T, time-compressed to each --times value")
       ->check(CLI::Range(3.0, 16.0));

@@ -18,15 +18,18 @@ void show(const link::LinkOptions& options) {
   fmt::print("capacity   models up to {} x {}, {} bytes a slot; upload chunks of {} bytes\n", s.hello.max_layers,
              s.hello.max_units, s.hello.slot_capacity, s.hello.max_chunk);
   fmt::print("mode       {}{}\n", wire::mode_name(st.mode),
-             st.mode == wire::Mode::safe ? fmt::format(" ({}; 'turner mode idle' clears it)", wire::safe_reason_text(st.safe_reason)) : "");
+             st.mode == wire::Mode::safe
+                 ? fmt::format(" ({}; 'turner mode idle' clears it)", wire::safe_reason_text(st.safe_reason))
+                 : "");
   fmt::print("model      {}\n", model_line(st.model));
   if (st.rollbacks > 0) fmt::print("           {} model(s) failed probation and were rolled back\n", st.rollbacks);
-  fmt::print("task       {}\n", st.task_set ? fmt::format("x {:.3f} m, y {:.3f} m, T {:.2f} s", st.task.x_m, st.task.y_m,
-                                                         st.task.completion_time_s)
-                                          : "not set");
+  fmt::print("task       {}\n", st.task_set ? fmt::format("x {:.3f} m, y {:.3f} m, T {:.2f} s", st.task.x_m,
+                                                          st.task.y_m, st.task.completion_time_s)
+                                            : "not set");
   fmt::print("loop       {} ticks of 2 ms, {} overruns, worst tick {} us\n", st.ticks, st.overruns, st.worst_tick_us);
   fmt::print("telemetry  {}, {} samples sent, {} dropped on the device\n",
-             st.decimation == 0 ? std::string("off") : fmt::format("every {} tick(s), {} Hz", st.decimation, 500.0 / st.decimation),
+             st.decimation == 0 ? std::string("off")
+                                : fmt::format("every {} tick(s), {} Hz", st.decimation, 500.0 / st.decimation),
              st.telemetry_sent, st.telemetry_dropped);
   fmt::print("link       {} damaged or malformed frames received by the device\n", st.link_errors);
   if (st.bus_cycle_us > 0) {

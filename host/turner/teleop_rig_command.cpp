@@ -21,28 +21,31 @@ void run(const Options& o) {
   for (float& kf : config.gains.kf) kf *= static_cast<float>(o.kf_scale);
   const sim::TeleopRigFigures f = sim::run_teleop_rig(config, o.scenario, o.duration_s);
 
-  fmt::print("Four-channel bilateral teleoperation (eqs. 3-4) of two CRANE-X7 arms modelled by eqs. (9)-(16),\n"
-             "Table I gains x{} on Kf, Table II parameters, DOB + RFOB at 2 ms, 4096-count encoders.\n"
-             "The operator's hand ({} N·m/rad) takes the leader's theta1 toward {} rad within {} s; the follower's\n"
-             "theta1 meets a wall at {} rad ({} N·m/rad). theta6 sweeps freely. {} s simulated.\n\n",
-             o.kf_scale, o.scenario.hand_stiffness, o.scenario.hand_target_rad, o.scenario.approach_s,
-             o.scenario.wall_rad, o.scenario.wall_stiffness, o.duration_s);
+  fmt::print(
+      "Four-channel bilateral teleoperation (eqs. 3-4) of two CRANE-X7 arms modelled by eqs. (9)-(16),\n"
+      "Table I gains x{} on Kf, Table II parameters, DOB + RFOB at 2 ms, 4096-count encoders.\n"
+      "The operator's hand ({} N·m/rad) takes the leader's theta1 toward {} rad within {} s; the follower's\n"
+      "theta1 meets a wall at {} rad ({} N·m/rad). theta6 sweeps freely. {} s simulated.\n\n",
+      o.kf_scale, o.scenario.hand_stiffness, o.scenario.hand_target_rad, o.scenario.approach_s, o.scenario.wall_rad,
+      o.scenario.wall_stiffness, o.duration_s);
   if (f.contact_time_s < 0.0) {
     fmt::print("The follower never reached the wall.\n");
   } else {
     fmt::print("contact at t = {:.3f} s; before it, max |theta_l - theta_f| = {:.4f} rad\n\n", f.contact_time_s,
                f.free_motion_position_error_rad);
   }
-  fmt::print("steady state (mean over the last second):\n  joint   |theta_l - theta_f| [rad]   |tau_l + tau_f| [N·m]\n");
+  fmt::print(
+      "steady state (mean over the last second):\n  joint   |theta_l - theta_f| [rad]   |tau_l + tau_f| [N·m]\n");
   for (std::size_t i = 0; i < f.steady_position_error_rad.size(); ++i) {
     fmt::print("  theta{}  {:>12.5f}{:>28.5f}{}\n", i + 1, f.steady_position_error_rad[i], f.steady_force_error_Nm[i],
                i == 2 ? "   (held by position control)" : "");
   }
   fmt::print("\nwhat the operator feels on theta1: {:.4f} N·m; the wall pushes the follower with {:.4f} N·m\n",
              f.hand_torque_Nm, f.wall_torque_Nm);
-  fmt::print("the hand stopped at theta1 = {:.4f} rad (a perfectly transparent pair: {:.4f} rad; no contact "
-             "feedback: {} rad)\n",
-             f.leader_theta1_rad, o.scenario.transparent_theta1(), o.scenario.hand_target_rad);
+  fmt::print(
+      "the hand stopped at theta1 = {:.4f} rad (a perfectly transparent pair: {:.4f} rad; no contact "
+      "feedback: {} rad)\n",
+      f.leader_theta1_rad, o.scenario.transparent_theta1(), o.scenario.hand_target_rad);
   fmt::print("rms |tau_l + tau_f| on theta1 during approach and contact: {:.4f} N·m\n", f.transient_force_rms_Nm);
 }
 

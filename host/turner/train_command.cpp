@@ -31,8 +31,9 @@ void run(Options& o, const CLI::App& cmd) {
   if (r.resume && cmd.count("--epochs") > 0) r.max_epochs = o.max_epochs;
   if (r.resume && cmd.count("--patience") > 0) r.patience = o.patience;
   if (o.epochs_now > 0) r.epochs_now = o.epochs_now;
-  fmt::print("{}: {} training and {} validation sequences (50 Hz, 10 phase offsets per episode), dataset hash {:016x}\n",
-             data.source, data.training.size(), data.validation.size(), data.hash);
+  fmt::print(
+      "{}: {} training and {} validation sequences (50 Hz, 10 phase offsets per episode), dataset hash {:016x}\n",
+      data.source, data.training.size(), data.validation.size(), data.hash);
   r.progress = [&o](const nn_host::EpochRecord& e, const nn_host::TrainingState& s) {
     if (e.epoch % o.report_every == 0 || e.epoch == 1 || s.best_epoch == e.epoch) {
       fmt::print("epoch {:>5}  training {:.4e}  validation {:.4e}  best {:.4e} (epoch {})  {:.2f} s\n", e.epoch,
@@ -68,23 +69,28 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(4, 256))
       ->check([](const std::string& v) { return std::stoul(v) % 4 == 0 ? "" : "must be a multiple of 4"; })
       ->capture_default_str();
-  cmd->add_option("--batch", c.batch_size, "sequences per mini-batch")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--batch", c.batch_size, "sequences per mini-batch")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--epochs", o->max_epochs, "stop after this many epochs in all")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--epochs", o->max_epochs, "stop after this many epochs in all")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--patience", o->patience, "stop after this many epochs without a better validation loss")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--epochs-now", o->epochs_now, "pause after this many epochs of this invocation (resumable)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--feedback", c.feedback, "weight of the model's own follower prediction in its next input "
-                                            "(1: S2SM autoregression, 0: teacher forcing)")
+  cmd->add_option("--feedback", c.feedback,
+                  "weight of the model's own follower prediction in its next input "
+                  "(1: S2SM autoregression, 0: teacher forcing)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--feedback-warmup", c.feedback_warmup_epochs,
-                 "epochs over which the feedback rises from 0 to --feedback")
+                  "epochs over which the feedback rises from 0 to --feedback")
       ->capture_default_str();
   cmd->add_option("--through-feedback", c.through_feedback,
-                 "backpropagate through the fed-back predictions (false: treat them as given inputs)")
+                  "backpropagate through the fed-back predictions (false: treat them as given inputs)")
       ->capture_default_str();
   cmd->add_option("--input-noise", c.input_noise,
                   "standard deviation of white noise on the follower inputs in training (normalised units; 0: none)")
@@ -105,12 +111,16 @@ void add_train_command(CLI::App& app) {
                   "its position command with it (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--clip", c.clip_norm, "gradient norm limit (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--clip", c.clip_norm, "gradient norm limit (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--seed", c.seed, "initialisation and shuffling seed")->capture_default_str();
   cmd->add_option("--threads", c.threads, "threads (results depend on the seed and this number only)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cmd->add_option("--report-every", o->report_every, "print every n-th epoch")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--report-every", o->report_every, "print every n-th epoch")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 

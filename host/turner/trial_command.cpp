@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "turner/dataset/episode_file.hpp"
-#include "turner/nn_host/byte_io.hpp"
 #include "turner/nn/model_blob.hpp"
+#include "turner/nn_host/byte_io.hpp"
 #include "turner/selfsup/grid.hpp"
 #include "turner/sil/autonomous_trial.hpp"
 #include "turner/wire/mode.hpp"
@@ -32,16 +32,21 @@ void run(const Options& o) {
   const std::vector<std::uint8_t> blob = nn_host::read_file(o.model);
   const auto view = nn::parse_model_blob(blob);
   if (!view) throw std::invalid_argument(o.model + " is not a model blob turner can read");
-  const auto path = view->scheme == nn::blob::Scheme::float32 ? sil::InferencePath::float32 : sil::InferencePath::fixed_point;
+  const auto path =
+      view->scheme == nn::blob::Scheme::float32 ? sil::InferencePath::float32 : sil::InferencePath::fixed_point;
   const auto grid = sil::parse_position(o.position);
-  if (!grid) throw std::invalid_argument("unknown position " + o.position + ": use one of the 3x3 grid's names, e.g. center, upper_left");
+  if (!grid)
+    throw std::invalid_argument("unknown position " + o.position +
+                                ": use one of the 3x3 grid's names, e.g. center, upper_left");
   const sil::ObjectKind kind = sil::parse_object(o.object);
-  const sil::ObjectSpec object = kind == sil::ObjectKind::pancake ? sil::object_spec(kind, o.mass_g / 1000.0) : sil::default_object(kind);
+  const sil::ObjectSpec object =
+      kind == sil::ObjectKind::pancake ? sil::object_spec(kind, o.mass_g / 1000.0) : sil::default_object(kind);
   sil::SilSession session(object, true);
   sil::AutonomousDevice device(session, path, view->dims);
   const wire::ModelIdentity id = device.flash(blob);
-  fmt::print("flashed {} ({} x {}, {}, {} bytes, CRC {:08x}), self-test max error {:.2e}\n", o.model, id.layers, id.units,
-             path == sil::InferencePath::float32 ? "float32" : "fixed point", id.bytes, id.crc, id.self_test_error);
+  fmt::print("flashed {} ({} x {}, {}, {} bytes, CRC {:08x}), self-test max error {:.2e}\n", o.model, id.layers,
+             id.units, path == sil::InferencePath::float32 ? "float32" : "fixed point", id.bytes, id.crc,
+             id.self_test_error);
   sil::AutonomousSpec spec;
   spec.id = fmt::format("trial-{}-T{:g}-{:.0f}g", o.position, o.T_s, object.mass_kg * 1000.0);
   spec.position = sil::grid_position(*grid);
@@ -56,13 +61,15 @@ void run(const Options& o) {
   const dataset::Episode& e = out.episode;
   fmt::print("{}: {} (tray image), t_f {}, object on the tray in the simulation: {}\n", e.id,
              e.success ? "success" : "failure",
-             e.measured_completion_time_s >= 0 ? fmt::format("{:.2f} s (T = {:g} s)", e.measured_completion_time_s, o.T_s)
-                                               : std::string("not found"),
+             e.measured_completion_time_s >= 0
+                 ? fmt::format("{:.2f} s (T = {:g} s)", e.measured_completion_time_s, o.T_s)
+                 : std::string("not found"),
              e.truth && e.truth->object_on_tray ? "yes" : "no");
-  fmt::print("device ended in {}{}; command from the start image ({:.4f}, {:.4f}) m; object ended: {}\n",
-             wire::mode_name(out.final_mode),
-             out.final_mode == wire::Mode::safe ? std::string(" (") + wire::safe_reason_text(out.safe_reason) + ")" : "",
-             e.command.x_m, e.command.y_m, out.object_end);
+  fmt::print(
+      "device ended in {}{}; command from the start image ({:.4f}, {:.4f}) m; object ended: {}\n",
+      wire::mode_name(out.final_mode),
+      out.final_mode == wire::Mode::safe ? std::string(" (") + wire::safe_reason_text(out.safe_reason) + ")" : "",
+      e.command.x_m, e.command.y_m, out.object_end);
   if (!o.save.empty()) {
     dataset::write_episode(e, o.save);
     fmt::print("episode written to {}\n", o.save);
@@ -78,7 +85,9 @@ void add_trial_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--position", o->position, "grid position of the object")->capture_default_str();
-  cmd->add_option("-T,--completion-time", o->T_s, "commanded completion time T [s]")->check(CLI::Range(3.0, 13.0))->capture_default_str();
+  cmd->add_option("-T,--completion-time", o->T_s, "commanded completion time T [s]")
+      ->check(CLI::Range(3.0, 13.0))
+      ->capture_default_str();
   cmd->add_option("--object", o->object, "pancake, fried_egg or hamburger_steak")->capture_default_str();
   cmd->add_option("--mass", o->mass_g, "pancake mass [g]")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--yaw", o->yaw_rad, "the object's orientation on the plate [rad]")->capture_default_str();

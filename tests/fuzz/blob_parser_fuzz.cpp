@@ -1,7 +1,7 @@
 // libFuzzer target: the model blob parser, and the self-test of a float blob it accepts (the
 // fixed-point engine is not built with clang: tests/fuzz/CMakeLists.txt says why; int8 blobs
-// are parsed, every table and scale checked, but not run). The fuzzer cannot compute CRC-32s, so when the input's first byte is odd the target seals
-// the rest itself (its total size and CRC made right) and the parser's later checks, and
+// are parsed, every table and scale checked, but not run). The fuzzer cannot compute CRC-32s, so when the input's first
+// byte is odd the target seals the rest itself (its total size and CRC made right) and the parser's later checks, and
 // the engine, get explored too; otherwise the input is parsed as it is.
 #include <cstddef>
 #include <cstdint>

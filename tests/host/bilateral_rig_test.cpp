@@ -53,9 +53,10 @@ TEST(BilateralRig, TheForceChannelKeepsTheForcesBalancedDuringContact) {
   no_force_channel.gains.kf.fill(0.0f);
   const double with = sim::run_teleop_rig(control::paper_config(), {}, kDuration_s).transient_force_rms_Nm;
   const double without = sim::run_teleop_rig(no_force_channel, {}, kDuration_s).transient_force_rms_Nm;
-  std::printf("rms |tau_l + tau_f| of joint 1 over approach and contact: %.4f N·m with the paper's Kf, %.4f N·m "
-              "with Kf = 0\n",
-              with, without);
+  std::printf(
+      "rms |tau_l + tau_f| of joint 1 over approach and contact: %.4f N·m with the paper's Kf, %.4f N·m "
+      "with Kf = 0\n",
+      with, without);
   EXPECT_LT(with, 0.5 * without);
 }
 

@@ -22,7 +22,8 @@ TEST(FourChannelLaw, MatchesEquations3And4JointByJoint) {
   for (std::size_t i = 0; i < kJointCount; ++i) {
     if (i == joint(3)) continue;
     const double J = c.leader.inertia[i];
-    const double position = J / 2 * (c.gains.kp[i] * (l.theta[i] - f.theta[i]) + c.gains.kd[i] * (l.omega[i] - f.omega[i]));
+    const double position =
+        J / 2 * (c.gains.kp[i] * (l.theta[i] - f.theta[i]) + c.gains.kd[i] * (l.omega[i] - f.omega[i]));
     const double force = c.gains.kf[i] / 2 * (f.tau[i] + l.tau[i]);
     EXPECT_NEAR(refs.leader[i], -position - force, 1e-6) << "eq. (3), theta" << i + 1;
     EXPECT_NEAR(refs.follower[i], position - force, 1e-6) << "eq. (4), theta" << i + 1;

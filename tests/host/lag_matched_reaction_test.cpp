@@ -29,7 +29,8 @@ Trace observe(Acceleration acceleration, Reaction reaction, int samples) {
   LagMatchedReaction matched(kInertia, kCutoff, kPeriod);
   Trace trace;
   // Moving at −0.5 rad/s, as θ2 over the tray.
-  for (const auto& s : turner::testing::observe_joint(kInertia, kCutoff, kPeriod, -0.5, acceleration, reaction, samples)) {
+  for (const auto& s :
+       turner::testing::observe_joint(kInertia, kCutoff, kPeriod, -0.5, acceleration, reaction, samples)) {
     trace.tau_res.push_back(s.tau_res);
     trace.matched.push_back(matched.update(s.omega, s.tau_res));
   }
@@ -51,7 +52,8 @@ double jerky(double t) {
 constexpr float kDiscretisation_Nm = kInertia * 40.0f * kPeriod / 2.0f;
 
 TEST(LagMatchedReaction, TheArmsOwnJerkLeavesNothing) {
-  const Trace trace = observe(jerky, [](double) { return 0.0; }, 500);
+  const Trace trace = observe(
+      jerky, [](double) { return 0.0; }, 500);
   float raw = 0.0f, left = 0.0f;
   for (std::size_t k = 0; k < trace.tau_res.size(); ++k) {
     raw = std::max(raw, std::abs(trace.tau_res[k]));
@@ -64,7 +66,8 @@ TEST(LagMatchedReaction, TheArmsOwnJerkLeavesNothing) {
 
 TEST(LagMatchedReaction, AReactionComesThroughBothLags) {
   // A reaction step while the arm moves jerkily: what comes out is the step behind two lags.
-  const Trace trace = observe(jerky, [](double t) { return t >= 0.35 ? 0.5 : 0.0; }, 500);
+  const Trace trace = observe(
+      jerky, [](double t) { return t >= 0.35 ? 0.5 : 0.0; }, 500);
   FirstOrderLag first(kCutoff, kPeriod), second(kCutoff, kPeriod);
   float worst = 0.0f;
   for (std::size_t k = 0; k < trace.matched.size(); ++k) {

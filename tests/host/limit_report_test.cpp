@@ -28,8 +28,8 @@ TEST(LimitReport, VelocityAndAngleFaults) {
   const ControllerConfig c = paper_config();
   PerJoint<float> theta{};
   PerJoint<float> omega{};
-  omega[6] = 6.0f;    // above XM430's 4.8 rad/s
-  theta[3] = 0.1f;    // θ4 ranges −159°…0°
+  omega[6] = 6.0f;  // above XM430's 4.8 rad/s
+  theta[3] = 0.1f;  // θ4 ranges −159°…0°
   LimitReport report;
   limit_torque(PerJoint<float>{}, theta, omega, c.limits, report);
   EXPECT_EQ(report.over_velocity, 1u << 6);

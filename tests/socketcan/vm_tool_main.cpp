@@ -1,8 +1,8 @@
 // The device commands of the turner tool (the same sources) in an executable without the
 // trainer, which is compiled for the build machine's CPU (-march=native) and would not run
 // on the CPU QEMU emulates for the SocketCAN test VM.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <stdexcept>

@@ -44,8 +44,13 @@ void add(codec::Crc32& crc, const control::ArmStep& arm) {
 }
 
 void value(const char* name, float v) {
-  line.append(" ").append(name).append("=").append_fixed(v, 6).append("(").append_hex32(
-      __builtin_bit_cast(std::uint32_t, v)).append(")");
+  line.append(" ")
+      .append(name)
+      .append("=")
+      .append_fixed(v, 6)
+      .append("(")
+      .append_hex32(__builtin_bit_cast(std::uint32_t, v))
+      .append(")");
 }
 
 // sin and exp over their working ranges.
@@ -122,7 +127,8 @@ void autonomous_vectors(control::BilateralController& controller) {
       command.tau[i] = 0.05f * math::sin(2.0f * t);
     }
     const control::ArmStep& s = controller.tick_follower(command, arm.encoder(4096.0f));
-    arm.advance(s.tau_motor, 0.002f, 20, [](const PerJoint<float>&, const PerJoint<float>&) { return PerJoint<float>{}; });
+    arm.advance(s.tau_motor, 0.002f, 20,
+                [](const PerJoint<float>&, const PerJoint<float>&) { return PerJoint<float>{}; });
     add(crc, s);
   }
   line.append("autonomous crc=").append_hex32(crc.value());

@@ -48,7 +48,10 @@ void packets() {
       if (r.complete) crc.update(r.packet.params);
     }
   }
-  line.append("packets crc16(123456789)=").append_hex32(dx::crc16(check)).append(" encode+decode crc=").append_hex32(crc.value());
+  line.append("packets crc16(123456789)=")
+      .append_hex32(dx::crc16(check))
+      .append(" encode+decode crc=")
+      .append_hex32(crc.value());
   emit();
 }
 
@@ -85,7 +88,10 @@ void periods() {
     rig.exchange();
     for (const float t : rig.servos.goal_torque()) add(torques, t);
   }
-  line.append("periods 500 angles crc=").append_hex32(angles.value()).append(" goal torques crc=").append_hex32(torques.value());
+  line.append("periods 500 angles crc=")
+      .append_hex32(angles.value())
+      .append(" goal torques crc=")
+      .append_hex32(torques.value());
   line.append(" cycle us=").append_uint(rig.arm.timing().last_cycle_us);
   emit();
   rig.servos.set_silent(joint(6), true);
@@ -94,7 +100,9 @@ void periods() {
   rig.arm.poll(0);
   PerJoint<float> read{};
   line.append("silent: read ").append(rig.arm.read_angles(read) ? "yes" : "no").append(" fault ");
-  line.append_uint(static_cast<std::uint32_t>(rig.arm.fault().kind)).append(" id ").append_uint(rig.arm.fault().servo_id);
+  line.append_uint(static_cast<std::uint32_t>(rig.arm.fault().kind))
+      .append(" id ")
+      .append_uint(rig.arm.fault().servo_id);
   emit();
   rig.servos.set_silent(joint(6), false);
   rig.servos.raise_hardware_error(joint(1), 0x10);

@@ -36,8 +36,13 @@ void emit() {
 }
 
 void value(const char* name, float v) {
-  line.append(" ").append(name).append("=").append_fixed(v, 6).append("(").append_hex32(
-      __builtin_bit_cast(std::uint32_t, v)).append(")");
+  line.append(" ")
+      .append(name)
+      .append("=")
+      .append_fixed(v, 6)
+      .append("(")
+      .append_hex32(__builtin_bit_cast(std::uint32_t, v))
+      .append(")");
 }
 
 void add(codec::Crc32& crc, std::span<const float> values) {
@@ -51,8 +56,10 @@ void tables() {
     tanh.update_u32(static_cast<std::uint16_t>(nn::fixed::tanh_q15(static_cast<std::int16_t>(code))));
   }
   line.append("tables sigmoid crc=").append_hex32(sigmoid.value()).append(" tanh crc=").append_hex32(tanh.value());
-  line.append(" sigmoid(1.0)=").append_int(nn::fixed::sigmoid_q15(4096)).append(" tanh(-0.5)=").append_int(
-      nn::fixed::tanh_q15(-2048));
+  line.append(" sigmoid(1.0)=")
+      .append_int(nn::fixed::sigmoid_q15(4096))
+      .append(" tanh(-0.5)=")
+      .append_int(nn::fixed::tanh_q15(-2048));
   emit();
 }
 

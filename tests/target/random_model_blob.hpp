@@ -86,7 +86,8 @@ inline std::span<const std::uint8_t> make_random_model_blob(std::span<std::uint8
       }
     } else {
       for (std::size_t r = 0; r < d.gate_rows(); ++r) b.put(layer.bias, r, rng.uniform(-1.0f, 1.0f));
-      for (std::size_t w = 0; w < d.layer_weights(l); ++w) b.put(layer.weights, w, rng.uniform(-weight_range, weight_range));
+      for (std::size_t w = 0; w < d.layer_weights(l); ++w)
+        b.put(layer.weights, w, rng.uniform(-weight_range, weight_range));
     }
   }
   for (std::size_t k = 0; k < nn::kOutputs; ++k) {

@@ -182,7 +182,8 @@ int main(int argc, char** argv) {
   }
   std::printf("-- %s: worst-case stack %ld B (main %ld B + deepest interrupt with exception frame %ld B)",
               image.c_str(), thread_bytes + interrupt_bytes, thread_bytes, interrupt_bytes);
-  if (!graph.unknown().empty()) std::printf("; plus library calls without frame data: %s", join(graph.unknown(), graph).c_str());
+  if (!graph.unknown().empty())
+    std::printf("; plus library calls without frame data: %s", join(graph.unknown(), graph).c_str());
   if (!graph.indirect().empty()) std::printf("; indirect calls in: %s", join(graph.indirect(), graph).c_str());
   if (!graph.recursive().empty()) std::printf("; RECURSION through: %s", join(graph.recursive(), graph).c_str());
   if (!graph.dynamic().empty()) std::printf("; unbounded dynamic frames in: %s", join(graph.dynamic(), graph).c_str());

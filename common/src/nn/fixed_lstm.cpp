@@ -93,6 +93,8 @@ std::span<const std::int16_t> FixedLstmCore::hidden(std::size_t layer) const {
   return {state_.xh[layer] + model_.dims.layer_inputs(layer), model_.dims.units};
 }
 
-std::span<const std::int16_t> FixedLstmCore::cell(std::size_t layer) const { return {state_.c[layer], model_.dims.units}; }
+std::span<const std::int16_t> FixedLstmCore::cell(std::size_t layer) const {
+  return {state_.c[layer], model_.dims.units};
+}
 
 }  // namespace turner::nn

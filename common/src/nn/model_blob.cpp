@@ -55,7 +55,8 @@ bool all_finite(const Check& check, Error& error) {
 }
 
 Expected<ModelDims, Error> read_dims(std::span<const std::uint8_t> bytes) {
-  const ModelDims dims{read<std::uint32_t>(bytes, blob::header::kLayers), read<std::uint32_t>(bytes, blob::header::kUnits)};
+  const ModelDims dims{read<std::uint32_t>(bytes, blob::header::kLayers),
+                       read<std::uint32_t>(bytes, blob::header::kUnits)};
   if (dims.layers < 1 || dims.layers > kMaxLayers) {
     return refuse(Field::layers, Problem::out_of_range, dims.layers, kMaxLayers, 0, 0, 1);
   }
@@ -68,7 +69,8 @@ Expected<ModelDims, Error> read_dims(std::span<const std::uint8_t> bytes) {
   const std::uint32_t outputs = read<std::uint32_t>(bytes, blob::header::kOutputs);
   if (outputs != kOutputs) return refuse(Field::outputs, Problem::wrong_value, outputs, kOutputs);
   const std::uint32_t fed_back = read<std::uint32_t>(bytes, blob::header::kFedBackOutputs);
-  if (fed_back != kFedBackOutputs) return refuse(Field::fed_back_outputs, Problem::wrong_value, fed_back, kFedBackOutputs);
+  if (fed_back != kFedBackOutputs)
+    return refuse(Field::fed_back_outputs, Problem::wrong_value, fed_back, kFedBackOutputs);
   return dims;
 }
 
@@ -95,7 +97,8 @@ std::optional<Error> check_multipliers(const PackedArray<std::int32_t>& multipli
   for (std::size_t r = 0; r < multiplier.size(); ++r) {
     const std::int32_t m = multiplier[r];
     if (m < 0) {
-      return Error{Field::row_multiplier, Problem::out_of_range, number, static_cast<std::uint32_t>(r), m, 0x7FFFFFFF, 0};
+      return Error{
+          Field::row_multiplier, Problem::out_of_range, number, static_cast<std::uint32_t>(r), m, 0x7FFFFFFF, 0};
     }
     const std::uint8_t s = shift[r];
     if (s < fixed::kMinShift || s > fixed::kMaxShift) {
@@ -108,13 +111,13 @@ std::optional<Error> check_multipliers(const PackedArray<std::int32_t>& multipli
 
 std::optional<Error> check_int8_layer(const LayerView& layer, std::uint32_t number) {
   if (layer.cell_frac_bits < fixed::kMinCellFracBits || layer.cell_frac_bits > fixed::kMaxCellFracBits) {
-    return Error{Field::cell_frac_bits, Problem::out_of_range, number, 0, layer.cell_frac_bits,
+    return Error{Field::cell_frac_bits,   Problem::out_of_range,  number, 0, layer.cell_frac_bits,
                  fixed::kMaxCellFracBits, fixed::kMinCellFracBits};
   }
   for (std::size_t r = 0; r < layer.bias_q12.size(); ++r) {
     const std::int32_t bias = layer.bias_q12[r];
     if (bias < -fixed::kMaxBiasQ12 || bias > fixed::kMaxBiasQ12) {
-      return Error{Field::gate_bias, Problem::out_of_range, number, static_cast<std::uint32_t>(r), bias,
+      return Error{Field::gate_bias,   Problem::out_of_range, number, static_cast<std::uint32_t>(r), bias,
                    fixed::kMaxBiasQ12, -fixed::kMaxBiasQ12};
     }
   }
@@ -126,8 +129,13 @@ std::optional<Error> check_int8_layer(const LayerView& layer, std::uint32_t numb
 std::optional<Error> check_symmetric(Field field, const std::int8_t* weights, std::size_t count, std::uint32_t layer) {
   for (std::size_t i = 0; i < count; ++i) {
     if (weights[i] < -fixed::kWeightMax) {
-      return Error{field, Problem::out_of_range, layer, static_cast<std::uint32_t>(i),
-                   weights[i], fixed::kWeightMax, -fixed::kWeightMax};
+      return Error{field,
+                   Problem::out_of_range,
+                   layer,
+                   static_cast<std::uint32_t>(i),
+                   weights[i],
+                   fixed::kWeightMax,
+                   -fixed::kWeightMax};
     }
   }
   return std::nullopt;
@@ -144,7 +152,8 @@ Expected<ModelView, Error> parse_model_blob(std::span<const std::uint8_t> bytes)
   const std::uint32_t magic = read<std::uint32_t>(bytes, blob::header::kMagic);
   if (magic != blob::kMagic) return refuse(Field::magic, Problem::wrong_value, magic, blob::kMagic);
   const std::uint32_t version = read<std::uint32_t>(bytes, blob::header::kVersion);
-  if (version != blob::kFormatVersion) return refuse(Field::version, Problem::unsupported, version, blob::kFormatVersion);
+  if (version != blob::kFormatVersion)
+    return refuse(Field::version, Problem::unsupported, version, blob::kFormatVersion);
   const std::uint32_t total = read<std::uint32_t>(bytes, blob::header::kTotalBytes);
   if (total != bytes.size() || total % 4 != 0) {
     return refuse(Field::total_bytes, Problem::wrong_value, total, static_cast<std::uint32_t>(bytes.size()));
@@ -193,7 +202,8 @@ Expected<ModelView, Error> parse_model_blob(std::span<const std::uint8_t> bytes)
   view.provenance.source[blob::kSourceChars] = '\0';
 
   view.normalisation = {array_at<float>(bytes, at.input_min, kInputs), array_at<float>(bytes, at.input_max, kInputs),
-                        array_at<float>(bytes, at.output_min, kOutputs), array_at<float>(bytes, at.output_max, kOutputs)};
+                        array_at<float>(bytes, at.output_min, kOutputs),
+                        array_at<float>(bytes, at.output_max, kOutputs)};
   if (const auto error = check_normalisation(view.normalisation)) return Unexpected<Error>{*error};
 
   Error error{};

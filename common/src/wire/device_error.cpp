@@ -24,7 +24,9 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
   text::TextSink t(out.first(out.size() - 1));
   switch (e.code) {
     case ErrorCode::unknown_message:
-      t.append("the device does not know message type 0x").append_hex32(e.a).append(": update the firmware or the tool");
+      t.append("the device does not know message type 0x")
+          .append_hex32(e.a)
+          .append(": update the firmware or the tool");
       break;
     case ErrorCode::malformed:
       t.append("the device got a malformed message (type 0x").append_hex32(e.a).append(", ").append_uint(e.b);
@@ -42,18 +44,16 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
       t.append("the device is latched in SAFE (").append(safe_reason_text(static_cast<SafeReason>(e.a)));
       t.append("): check the robot, then send 'turner mode idle'");
       break;
-    case ErrorCode::no_model:
-      t.append("no confirmed model is active: flash one with 'turner flash MODEL'");
-      break;
-    case ErrorCode::no_task:
-      t.append("no task command: give --x, --y and --T");
-      break;
+    case ErrorCode::no_model: t.append("no confirmed model is active: flash one with 'turner flash MODEL'"); break;
+    case ErrorCode::no_task: t.append("no task command: give --x, --y and --T"); break;
     case ErrorCode::bad_task:
       t.append("task value ").append(e.a == 0 ? "x" : e.a == 1 ? "y" : "T");
       t.append(" is not finite or out of range: x and y within 1 m, 0 < T <= 60 s");
       break;
     case ErrorCode::not_idle:
-      t.append("the device is in ").append(mode_of(e.a)).append(": a model is committed only in idle; send 'turner mode idle'");
+      t.append("the device is in ")
+          .append(mode_of(e.a))
+          .append(": a model is committed only in idle; send 'turner mode idle'");
       break;
     case ErrorCode::upload_too_large:
       t.append("the model is ").append_uint(e.a).append(" bytes, the device's slots hold ").append_uint(e.b);
@@ -71,7 +71,11 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
       t.append(": flash again");
       break;
     case ErrorCode::upload_incomplete:
-      t.append("commit after ").append_uint(e.a).append(" of ").append_uint(e.b).append(" bytes (upload truncated): flash again");
+      t.append("commit after ")
+          .append_uint(e.a)
+          .append(" of ")
+          .append_uint(e.b)
+          .append(" bytes (upload truncated): flash again");
       break;
     case ErrorCode::transfer_crc:
       t.append("the upload arrived damaged (CRC-32 ").append_hex32(e.a).append(", announced ").append_hex32(e.b);
@@ -83,7 +87,9 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
       break;
     case ErrorCode::self_test_failed:
       t.append("the model failed its self-test on the device (max error ").append_fixed(as_float(e.a), 4);
-      t.append(", tolerance ").append_fixed(as_float(e.b), 4).append("): the blob does not compute what it was exported with");
+      t.append(", tolerance ")
+          .append_fixed(as_float(e.b), 4)
+          .append("): the blob does not compute what it was exported with");
       break;
     case ErrorCode::storage_failed:
       t.append("the device's model storage refused a write at offset ").append_uint(e.a);
@@ -92,8 +98,7 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
     case ErrorCode::bad_decimation:
       t.append("telemetry decimation ").append_uint(e.a).append(" is not allowed: 0 (off) or 1 to 500");
       break;
-    case ErrorCode::blob_refused:
-      break;
+    case ErrorCode::blob_refused: break;
   }
   const std::size_t n = t.view().size();
   out[n] = '\0';

@@ -104,10 +104,8 @@ IsoTpEvent IsoTpChannel::on_frame(const CanFrame& frame, std::uint32_t now_ms) {
       ++counters_.packets_received;
       return IsoTpEvent::packet_ready;
     }
-    case kFlowControl:
-      return receive_flow_control(frame, now_ms);
-    default:
-      return malformed();
+    case kFlowControl: return receive_flow_control(frame, now_ms);
+    default: return malformed();
   }
 }
 
@@ -121,16 +119,12 @@ IsoTpEvent IsoTpChannel::receive_flow_control(const CanFrame& frame, std::uint32
       tx_state_ = TxState::consecutive;
       next_allowed_ms_ = now_ms;
       return IsoTpEvent::none;
-    case kWait:
-      tx_deadline_ms_ = now_ms + kIsoTpTimeout_ms;
-      return IsoTpEvent::none;
+    case kWait: tx_deadline_ms_ = now_ms + kIsoTpTimeout_ms; return IsoTpEvent::none;
     case kOverflow:
       tx_state_ = TxState::idle;
       ++counters_.errors;
       return IsoTpEvent::send_refused;
-    default:
-      ++counters_.errors;
-      return IsoTpEvent::unexpected_frame;
+    default: ++counters_.errors; return IsoTpEvent::unexpected_frame;
   }
 }
 
@@ -186,8 +180,7 @@ std::optional<CanFrame> IsoTpChannel::next_frame(std::uint32_t now_ms) {
       return f;
     }
     case TxState::idle:
-    case TxState::awaiting_flow_control:
-      break;
+    case TxState::awaiting_flow_control: break;
   }
   pending_ = Pending::nothing;
   return std::nullopt;
@@ -230,8 +223,7 @@ void IsoTpChannel::frame_sent(std::uint32_t now_ms) {
       }
       return;
     case TxState::idle:
-    case TxState::awaiting_flow_control:
-      return;
+    case TxState::awaiting_flow_control: return;
   }
 }
 

@@ -39,9 +39,7 @@ std::size_t describe(const JointFault& f, std::span<char> out) {
     if (f.joint != 0) t.append(" joint ").append_uint(f.joint);
     t.append(" (servo ID ").append_uint(f.servo_id).append("): ").append(joint_fault_kind_text(f.kind));
     switch (f.kind) {
-      case JointFaultKind::silent:
-        t.append("; check its cable, power and ID, then send 'turner mode idle'");
-        break;
+      case JointFaultKind::silent: t.append("; check its cable, power and ID, then send 'turner mode idle'"); break;
       case JointFaultKind::late:
         t.append("; set its Return Delay Time to 0 and the adapter's latency timer to 1 ms");
         break;
@@ -49,9 +47,7 @@ std::size_t describe(const JointFault& f, std::span<char> out) {
         t.append(" (").append(hardware_error_text(f.code)).append(", bits 0x").append_hex32(f.code);
         t.append("); the servo has shut its torque off: remove the cause, power-cycle or reboot it");
         break;
-      case JointFaultKind::instruction_error:
-        t.append(" (error byte ").append_uint(f.code).append(")");
-        break;
+      case JointFaultKind::instruction_error: t.append(" (error byte ").append_uint(f.code).append(")"); break;
       case JointFaultKind::bad_reply:
         t.append(" (").append_uint(f.code).append(" bad packets); check the bus wiring and termination");
         break;
@@ -61,8 +57,7 @@ std::size_t describe(const JointFault& f, std::span<char> out) {
       case JointFaultKind::setup_refused:
         t.append(" (error byte ").append_uint(f.code).append("); check its firmware and EEPROM lock");
         break;
-      case JointFaultKind::none:
-        break;
+      case JointFaultKind::none: break;
     }
   }
   const std::span<const char> v = t.view();

@@ -73,7 +73,13 @@ std::size_t encode(const Status& m, std::span<std::uint8_t> out) {
   w.u32(m.ticks).u32(m.overruns).u32(m.worst_tick_us).u16(m.decimation);
   w.u32(m.telemetry_sent).u32(m.telemetry_dropped).u32(m.link_errors).u32(m.upload_received).u32(m.rollbacks);
   const JointFault& f = m.joint_fault;
-  w.u8(static_cast<std::uint8_t>(f.kind)).u8(f.arm).u8(f.joint).u8(f.servo_id).u8(f.code).u32(m.bus_cycle_us).u32(m.bus_cycle_mean_us);
+  w.u8(static_cast<std::uint8_t>(f.kind))
+      .u8(f.arm)
+      .u8(f.joint)
+      .u8(f.servo_id)
+      .u8(f.code)
+      .u32(m.bus_cycle_us)
+      .u32(m.bus_cycle_mean_us);
   return finish(w);
 }
 

@@ -55,14 +55,17 @@ __attribute__((section(".vectors"), used)) const VectorTable kVectorTable = {
     __stack_top,
     {
         Reset_Handler,    // reset
-        Default_Handler,        // NMI
-        Default_Handler,        // hard fault
-        Default_Handler,        // memory management
-        Default_Handler,        // bus fault
-        Default_Handler,        // usage fault
-        nullptr, nullptr, nullptr, nullptr,
+        Default_Handler,  // NMI
+        Default_Handler,  // hard fault
+        Default_Handler,  // memory management
+        Default_Handler,  // bus fault
+        Default_Handler,  // usage fault
+        nullptr,
+        nullptr,
+        nullptr,
+        nullptr,
         SVC_Handler,
-        Default_Handler,        // debug monitor
+        Default_Handler,  // debug monitor
         nullptr,
         PendSV_Handler,
         SysTick_Handler,

@@ -184,9 +184,15 @@ PerJoint<float> EmulatedServos::goal_torque() const {
 }
 
 bool EmulatedServos::torque_enabled(std::size_t i) const { return servos_[i].table[dx::address::torque_enable] != 0; }
-std::uint8_t EmulatedServos::operating_mode(std::size_t i) const { return servos_[i].table[dx::address::operating_mode]; }
-std::uint16_t EmulatedServos::current_limit(std::size_t i) const { return get16(&servos_[i].table[dx::address::current_limit]); }
-std::uint8_t EmulatedServos::return_delay(std::size_t i) const { return servos_[i].table[dx::address::return_delay_time]; }
+std::uint8_t EmulatedServos::operating_mode(std::size_t i) const {
+  return servos_[i].table[dx::address::operating_mode];
+}
+std::uint16_t EmulatedServos::current_limit(std::size_t i) const {
+  return get16(&servos_[i].table[dx::address::current_limit]);
+}
+std::uint8_t EmulatedServos::return_delay(std::size_t i) const {
+  return servos_[i].table[dx::address::return_delay_time];
+}
 std::uint8_t EmulatedServos::watchdog(std::size_t i) const { return servos_[i].table[dx::address::bus_watchdog]; }
 
 void EmulatedServos::set_silent(std::size_t i, bool silent) { servos_[i].silent = silent; }

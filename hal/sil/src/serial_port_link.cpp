@@ -23,7 +23,8 @@ namespace {
 constexpr std::uint32_t kDynamixelRates[] = {57600, 115200, 1000000, 2000000, 3000000, 4000000};
 
 LibSerial::BaudRate baud_rate(std::uint32_t baud) {
-  const bool dynamixel = std::find(std::begin(kDynamixelRates), std::end(kDynamixelRates), baud) != std::end(kDynamixelRates);
+  const bool dynamixel =
+      std::find(std::begin(kDynamixelRates), std::end(kDynamixelRates), baud) != std::end(kDynamixelRates);
   const std::optional<LibSerial::BaudRate> rate = libserial_baud_rate(baud);
   if (!dynamixel || !rate) {
     throw std::invalid_argument("baud rate " + std::to_string(baud) +

@@ -19,16 +19,19 @@ SocketCanLink::SocketCanLink(const std::string& interface) {
   socket_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK, CAN_RAW);
   if (socket_ < 0) {
     if (errno == EAFNOSUPPORT) {
-      throw std::runtime_error("this kernel has no SocketCAN (AF_CAN): load the can and can-raw modules, or run "
-                               "where they exist (tests/socketcan boots such a kernel)");
+      throw std::runtime_error(
+          "this kernel has no SocketCAN (AF_CAN): load the can and can-raw modules, or run "
+          "where they exist (tests/socketcan boots such a kernel)");
     }
     throw std::runtime_error(std::string("cannot open a CAN socket: ") + std::strerror(errno));
   }
   const unsigned index = if_nametoindex(interface.c_str());
   if (index == 0) {
     close(socket_);
-    throw std::runtime_error("no CAN interface '" + interface + "': check 'ip link show'; a virtual one is made with "
-                             "'ip link add dev " + interface + " type vcan && ip link set up " + interface + "'");
+    throw std::runtime_error("no CAN interface '" + interface +
+                             "': check 'ip link show'; a virtual one is made with "
+                             "'ip link add dev " +
+                             interface + " type vcan && ip link set up " + interface + "'");
   }
   // Only the host's packets: the device's own frames and other traffic stay out.
   const can_filter filter{wire::kCanHostToDeviceId, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG};

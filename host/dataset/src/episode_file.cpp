@@ -53,7 +53,9 @@ void attribute(hid_t where, const char* name, hid_t type, const void* value) {
 
 void attribute(hid_t where, const char* name, double value) { attribute(where, name, H5T_NATIVE_DOUBLE, &value); }
 void attribute(hid_t where, const char* name, int value) { attribute(where, name, H5T_NATIVE_INT, &value); }
-void attribute(hid_t where, const char* name, std::uint64_t value) { attribute(where, name, H5T_NATIVE_UINT64, &value); }
+void attribute(hid_t where, const char* name, std::uint64_t value) {
+  attribute(where, name, H5T_NATIVE_UINT64, &value);
+}
 void attribute(hid_t where, const char* name, const std::string& value) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   check(H5Tset_size(type, value.size() + 1), "string type");
@@ -115,7 +117,9 @@ T read_number(hid_t where, const char* name, hid_t memory_type) {
 
 double read_double(hid_t where, const char* name) { return read_number<double>(where, name, H5T_NATIVE_DOUBLE); }
 int read_int(hid_t where, const char* name) { return read_number<int>(where, name, H5T_NATIVE_INT); }
-std::uint64_t read_u64(hid_t where, const char* name) { return read_number<std::uint64_t>(where, name, H5T_NATIVE_UINT64); }
+std::uint64_t read_u64(hid_t where, const char* name) {
+  return read_number<std::uint64_t>(where, name, H5T_NATIVE_UINT64);
+}
 
 std::string read_string(hid_t where, const char* name) {
   const Handle a = open_attribute(where, name);

@@ -39,7 +39,8 @@ Manifest Manifest::load(const std::filesystem::path& folder) {
   if (!j.is_object() || !j.contains("format") || j["format"] != "turner-dataset") {
     throw std::runtime_error(path.string() + " is not a turner dataset manifest");
   }
-  if (!j.contains("format_version") || !j["format_version"].is_number_integer() || j["format_version"] != kFormatVersion) {
+  if (!j.contains("format_version") || !j["format_version"].is_number_integer() ||
+      j["format_version"] != kFormatVersion) {
     throw std::runtime_error(path.string() + " has format_version " +
                              (j.contains("format_version") ? j["format_version"].dump() : std::string("(none)")) +
                              "; this turner reads version " + std::to_string(kFormatVersion));
@@ -55,7 +56,8 @@ Manifest Manifest::load(const std::filesystem::path& folder) {
       entry.file = field<std::string>(e, "file", index);
       const std::string split = field<std::string>(e, "split", index);
       if (split != "train" && split != "validation") {
-        throw std::runtime_error("manifest entry " + entry.id + ": split must be train or validation, not '" + split + "'");
+        throw std::runtime_error("manifest entry " + entry.id + ": split must be train or validation, not '" + split +
+                                 "'");
       }
       entry.split = split == "train" ? Split::train : Split::validation;
       entry.source = field<std::string>(e, "source", index);

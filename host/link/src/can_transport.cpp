@@ -18,19 +18,17 @@ namespace turner::link {
 
 namespace {
 
-[[noreturn]] void no_can(const std::string& what) {
-  throw std::runtime_error(what);
-}
+[[noreturn]] void no_can(const std::string& what) { throw std::runtime_error(what); }
 
 }  // namespace
 
-CanTransport::CanTransport(const std::string& interface)
-    : interface_(interface) {
+CanTransport::CanTransport(const std::string& interface) : interface_(interface) {
   raw_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK, CAN_RAW);
   if (raw_ < 0) {
     if (errno == EAFNOSUPPORT) {
-      no_can("this kernel has no SocketCAN (AF_CAN): load the can, can-raw and can-isotp modules (modprobe can-raw "
-             "can-isotp), or use --serial; ctest's socketcan_vm boots a kernel that has them");
+      no_can(
+          "this kernel has no SocketCAN (AF_CAN): load the can, can-raw and can-isotp modules (modprobe can-raw "
+          "can-isotp), or use --serial; ctest's socketcan_vm boots a kernel that has them");
     }
     no_can(std::string("cannot open a CAN socket: ") + std::strerror(errno));
   }
@@ -104,7 +102,8 @@ void CanTransport::send(std::span<const std::uint8_t> packet) {
       throw std::runtime_error("no ISO-TP flow control from the device on " + interface_ +
                                ": is turner-device (or the board) running on this interface?");
     }
-    if (e == ENETDOWN) throw std::runtime_error("CAN interface '" + interface_ + "' is down: 'ip link set up " + interface_ + "'");
+    if (e == ENETDOWN)
+      throw std::runtime_error("CAN interface '" + interface_ + "' is down: 'ip link set up " + interface_ + "'");
     throw std::runtime_error("sending on " + interface_ + " failed: " + std::strerror(e));
   }
   counters_.packet_bytes_out += packet.size();
@@ -144,7 +143,8 @@ std::optional<std::vector<std::uint8_t>> CanTransport::receive(std::chrono::mill
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
       ++counters_.bad_frames_in;  // a broken ISO-TP transfer from the device
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() < 0) return std::nullopt;
     std::array<pollfd, 2> p = {pollfd{raw_, POLLIN, 0}, pollfd{isotp_, POLLIN, 0}};
     poll(p.data(), p.size(), static_cast<int>(left.count()) + 1);

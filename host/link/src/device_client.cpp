@@ -30,7 +30,8 @@ std::vector<std::uint8_t> DeviceClient::request(std::span<const std::uint8_t> me
     transport_.send(packet);
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() < 0) break;
       const auto reply = transport_.receive(left);
       if (!reply) break;
@@ -57,13 +58,16 @@ std::vector<std::uint8_t> DeviceClient::ask(const char* what, Encode encode, std
 wire::HelloReply DeviceClient::hello() {
   const auto reply = ask("hello", [](auto out) { return wire::encode(wire::Hello{}, out); });
   const auto h = wire::decode_hello_reply(reply);
-  if (!h) throw std::runtime_error("the device on " + transport_.name() + " answered hello with something else: is it a turner device?");
+  if (!h)
+    throw std::runtime_error("the device on " + transport_.name() +
+                             " answered hello with something else: is it a turner device?");
   hello_ = *h;
   return *h;
 }
 
 wire::Status DeviceClient::status() {
-  const auto s = wire::decode_status(ask("the status request", [](auto out) { return wire::encode_bare(wire::MessageType::status, out); }));
+  const auto s = wire::decode_status(
+      ask("the status request", [](auto out) { return wire::encode_bare(wire::MessageType::status, out); }));
   if (!s) throw std::runtime_error("malformed status reply: the tool and the firmware disagree on the protocol");
   return *s;
 }
@@ -101,8 +105,8 @@ FlashReport DeviceClient::flash(std::span<const std::uint8_t> blob,
     const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};
     // A chunk takes 0.1 s to cross QEMU's one-byte UART buffer; waiting a second avoids
     // resending what is merely slow.
-    const auto next = wire::decode_chunk_ack(
-        ask("an upload chunk", [&](auto out) { return wire::encode(c, out); }, std::chrono::milliseconds(1000)));
+    const auto next = wire::decode_chunk_ack(ask(
+        "an upload chunk", [&](auto out) { return wire::encode(c, out); }, std::chrono::milliseconds(1000)));
     if (next != at + c.bytes.size()) throw std::runtime_error("the device acknowledged the wrong chunk: flash again");
     progress(at + c.bytes.size(), blob.size());
   }
@@ -114,10 +118,12 @@ FlashReport DeviceClient::flash(std::span<const std::uint8_t> blob,
   report.wire_bytes_in = after.wire_bytes_in - before.wire_bytes_in;
   report.frames_out = after.frames_out - before.frames_out;
   // The device checks the blob and runs its self-test twice (check, then probation).
-  const auto reply = ask("the model", [](auto out) { return wire::encode_bare(wire::MessageType::upload_commit, out); },
-                         std::chrono::milliseconds(20000));
+  const auto reply = ask(
+      "the model", [](auto out) { return wire::encode_bare(wire::MessageType::upload_commit, out); },
+      std::chrono::milliseconds(20000));
   const auto committed = wire::decode_commit_reply(reply);
-  if (!committed) throw std::runtime_error("malformed commit reply: the tool and the firmware disagree on the protocol");
+  if (!committed)
+    throw std::runtime_error("malformed commit reply: the tool and the firmware disagree on the protocol");
   report.active = committed->active;
   report.resends = resends_ - resends_before;
   return report;

@@ -9,7 +9,8 @@ namespace turner::link {
 
 void add_link_options(CLI::App& command, LinkOptions& options) {
   auto* serial = command.add_option("--serial", options.serial, "the device's serial port or pseudo-terminal");
-  command.add_option("--baud", options.baud, "serial baud rate (default 921600: 500 Hz telemetry needs 460800 or more)")
+  command
+      .add_option("--baud", options.baud, "serial baud rate (default 921600: 500 Hz telemetry needs 460800 or more)")
       ->needs(serial);
   auto* can = command.add_option("--can", options.can, "the device's SocketCAN interface (e.g. can0, vcan0)");
   serial->excludes(can);

@@ -35,8 +35,9 @@ SerialTransport::SerialTransport(const std::string& path, int baud)
       port_(std::make_unique<LibSerial::SerialPort>()),
       frame_buffer_(wire::kMaxSerialFrameBytes),
       decoder_(frame_buffer_) {
-  hal::sil::open_raw_serial_port(*port_, path, baud_rate(baud),
-                                 "check the path (turner-device prints it; QEMU prints 'char device redirected to ...')");
+  hal::sil::open_raw_serial_port(
+      *port_, path, baud_rate(baud),
+      "check the path (turner-device prints it; QEMU prints 'char device redirected to ...')");
 }
 
 SerialTransport::~SerialTransport() {
@@ -84,11 +85,13 @@ std::optional<std::vector<std::uint8_t>> SerialTransport::receive(std::chrono::m
       replies_.pop_front();
       return p;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() < 0) return std::nullopt;
     pollfd p{port_->GetFileDescriptor(), POLLIN, 0};
     const int ready = poll(&p, 1, static_cast<int>(left.count()) + 1);
-    if (ready < 0 && errno != EINTR) throw std::runtime_error("waiting on " + path_ + " failed: " + std::strerror(errno));
+    if (ready < 0 && errno != EINTR)
+      throw std::runtime_error("waiting on " + path_ + " failed: " + std::strerror(errno));
     if (ready <= 0) continue;
     if ((p.revents & (POLLHUP | POLLERR)) != 0 && (p.revents & POLLIN) == 0) {
       throw std::runtime_error("the device at " + path_ + " went away (its end of the link was closed)");

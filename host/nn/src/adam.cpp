@@ -12,7 +12,8 @@ void adam_step(const AdamConfig& c, AdamState& s, std::span<float> parameters, s
   }
   ++s.steps;
   const double t = static_cast<double>(s.steps);
-  const auto step = static_cast<float>(c.learning_rate * std::sqrt(1.0 - std::pow(c.beta2, t)) / (1.0 - std::pow(c.beta1, t)));
+  const auto step =
+      static_cast<float>(c.learning_rate * std::sqrt(1.0 - std::pow(c.beta2, t)) / (1.0 - std::pow(c.beta1, t)));
   const auto b1 = static_cast<float>(c.beta1), b2 = static_cast<float>(c.beta2);
   const auto eps = static_cast<float>(c.epsilon);
   for (std::size_t i = 0; i < parameters.size(); ++i) {

@@ -21,7 +21,9 @@ constexpr std::size_t kX = nn::kResponseValues;
 constexpr std::size_t kY = nn::kResponseValues + 1;
 constexpr std::size_t kT = nn::kResponseValues + 2;
 
-double physical(float normalised, float lo, float hi) { return lo + (static_cast<double>(normalised) + 1.0) * 0.5 * (hi - lo); }
+double physical(float normalised, float lo, float hi) {
+  return lo + (static_cast<double>(normalised) + 1.0) * 0.5 * (hi - lo);
+}
 float normalised(double value, float lo, float hi) { return static_cast<float>(2.0 * (value - lo) / (hi - lo) - 1.0); }
 // A change of the physical value in normalised units.
 float normalised_change(double change, float lo, float hi) { return static_cast<float>(2.0 * change / (hi - lo)); }

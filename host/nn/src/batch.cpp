@@ -30,7 +30,8 @@ Batch<S> make_batch(std::vector<const SequenceData*> sequences, double reference
   if (reference_steps > 0.0) {
     batch.weights.resize(b);
     for (Eigen::Index j = 0; j < b; ++j) {
-      batch.weights(j) = static_cast<S>(reference_steps / static_cast<double>(sequences[static_cast<std::size_t>(j)]->inputs.cols()));
+      batch.weights(j) =
+          static_cast<S>(reference_steps / static_cast<double>(sequences[static_cast<std::size_t>(j)]->inputs.cols()));
     }
   }
   return batch;

@@ -60,7 +60,8 @@ S Bptt<S>::forward(const Parameters<S>& p, const Batch<S>& batch, S feedback) {
     const Index col = t * B;
     x0_.middleCols(col, n) = batch.inputs.middleCols(col, n);
     if (t > 0 && feedback != S(0)) {
-      x0_.block(0, col, F, n) = feedback * y_.block(0, col - B, F, n) + (S(1) - feedback) * batch.inputs.block(0, col, F, n);
+      x0_.block(0, col, F, n) =
+          feedback * y_.block(0, col - B, F, n) + (S(1) - feedback) * batch.inputs.block(0, col, F, n);
     }
     for (std::size_t l = 0; l < L; ++l) {
       auto z = z_.leftCols(n);
@@ -76,7 +77,8 @@ S Bptt<S>::forward(const Parameters<S>& p, const Batch<S>& batch, S feedback) {
       g.middleRows(2 * H, H) = z.middleRows(2 * H, H).array().tanh();
       g.bottomRows(H) = z.bottomRows(H).array().logistic();  // o
       auto c_now = c_[l].middleCols(col + B, n);
-      c_now = g.middleRows(H, H).cwiseProduct(c_[l].middleCols(col, n)) + g.topRows(H).cwiseProduct(g.middleRows(2 * H, H));
+      c_now =
+          g.middleRows(H, H).cwiseProduct(c_[l].middleCols(col, n)) + g.topRows(H).cwiseProduct(g.middleRows(2 * H, H));
       h_[l].middleCols(col + B, n) = g.bottomRows(H).cwiseProduct(c_now.array().tanh().matrix());
     }
     auto y = y_.middleCols(col, n);

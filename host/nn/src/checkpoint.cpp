@@ -35,8 +35,8 @@ void save_checkpoint(const TrainingState& s, const std::filesystem::path& path) 
        {c.layers, c.units, c.batch_size, c.max_epochs, c.patience, c.threads, c.feedback_warmup_epochs}) {
     w.put<std::uint64_t>(v);
   }
-  for (const double v : {c.learning_rate, c.feedback, c.clip_norm, c.input_noise, c.position_noise, c.offset_noise,
-                         c.yaw_spread_rad}) {
+  for (const double v :
+       {c.learning_rate, c.feedback, c.clip_norm, c.input_noise, c.position_noise, c.offset_noise, c.yaw_spread_rad}) {
     w.put(v);
   }
   w.put<std::uint8_t>(c.equal_sequences ? 1 : 0);

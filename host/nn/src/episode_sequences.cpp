@@ -15,15 +15,18 @@ namespace {
   throw std::invalid_argument(fmt::format("episode '{}': {}", e.id.empty() ? "(no id)" : e.id, problem));
 }
 
-std::size_t decimation(const dataset::Episode& e) { return static_cast<std::size_t>(std::lround(e.rate_hz / kModelRate_Hz)); }
+std::size_t decimation(const dataset::Episode& e) {
+  return static_cast<std::size_t>(std::lround(e.rate_hz / kModelRate_Hz));
+}
 
 void check_arm(const dataset::Episode& e, const std::vector<control::ArmResponse>& arm, const char* name) {
   for (std::size_t n = 0; n < arm.size(); ++n) {
     for (std::size_t i = 0; i < kJointCount; ++i) {
       const control::ArmResponse& s = arm[n];
-      const char* quantity = !std::isfinite(s.theta[i]) ? "theta" : !std::isfinite(s.omega[i]) ? "omega"
-                                                                     : !std::isfinite(s.tau[i])   ? "tau"
-                                                                                                  : nullptr;
+      const char* quantity = !std::isfinite(s.theta[i])   ? "theta"
+                             : !std::isfinite(s.omega[i]) ? "omega"
+                             : !std::isfinite(s.tau[i])   ? "tau"
+                                                          : nullptr;
       if (quantity != nullptr) {
         refuse(e, fmt::format("{} {} of joint {} at sample {} is not finite: the recording is corrupt; record it "
                               "again or leave it out",
@@ -55,7 +58,8 @@ void check_episode(const dataset::Episode& e) {
     refuse(e, "its commanded position (x, y) is not finite: fix the start-image detection or leave it out");
   }
   if (!std::isfinite(e.command.completion_time_s) || e.command.completion_time_s <= 0.0) {
-    refuse(e, fmt::format("its commanded completion time T = {} s is not a positive number", e.command.completion_time_s));
+    refuse(e,
+           fmt::format("its commanded completion time T = {} s is not a positive number", e.command.completion_time_s));
   }
   check_arm(e, e.leader, "leader");
   check_arm(e, e.follower, "follower");
@@ -78,7 +82,8 @@ std::vector<Sequence> to_sequences(const dataset::Episode& e) {
     for (std::size_t k = 0; k + 1 < samples; ++k) {
       const std::size_t now = phase + k * factor;
       const std::size_t next = now + factor;
-      nn::pack_input(e.follower[now], command, std::span<float, nn::kInputs>(s.inputs.data() + k * nn::kInputs, nn::kInputs));
+      nn::pack_input(e.follower[now], command,
+                     std::span<float, nn::kInputs>(s.inputs.data() + k * nn::kInputs, nn::kInputs));
       float* const target = s.targets.data() + k * nn::kOutputs;
       nn::pack_response(e.follower[next], std::span<float, nn::kResponseValues>(target, nn::kResponseValues));
       nn::pack_response(e.leader[next],

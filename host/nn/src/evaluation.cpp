@@ -18,7 +18,8 @@ std::vector<float> predict(LoadedModel& model, const Sequence& s, InputSource so
   for (std::size_t k = 0; k < s.steps(); ++k) {
     std::copy(s.input(k).begin(), s.input(k).end(), input.begin());
     if (source == InputSource::fed_back && k > 0) {
-      std::copy_n(out.begin() + static_cast<std::ptrdiff_t>((k - 1) * nn::kOutputs), nn::kFedBackOutputs, input.begin());
+      std::copy_n(out.begin() + static_cast<std::ptrdiff_t>((k - 1) * nn::kOutputs), nn::kFedBackOutputs,
+                  input.begin());
     }
     const auto y = model.step(input);
     std::copy(y.begin(), y.end(), out.begin() + static_cast<std::ptrdiff_t>(k * nn::kOutputs));
@@ -60,7 +61,8 @@ ErrorStats agreement(LoadedModel& a, LoadedModel& b, const std::vector<Sequence>
 
 std::vector<Sequence> whole_episodes(const std::vector<Sequence>& sequences) {
   std::vector<Sequence> out;
-  std::copy_if(sequences.begin(), sequences.end(), std::back_inserter(out), [](const Sequence& s) { return s.phase == 0; });
+  std::copy_if(sequences.begin(), sequences.end(), std::back_inserter(out),
+               [](const Sequence& s) { return s.phase == 0; });
   return out;
 }
 

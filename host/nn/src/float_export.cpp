@@ -25,13 +25,15 @@ std::vector<std::uint8_t> export_float_blob(const Parameters<float>& p, const Mi
         const auto trained = static_cast<Eigen::Index>(g * H + j);
         w.put(at.bias, row, p.b(l)(trained));
         for (std::size_t c = 0; c < in; ++c) w.put(at.weights, row * columns + c, p.wx(l)(trained, Eigen::Index(c)));
-        for (std::size_t c = 0; c < H; ++c) w.put(at.weights, row * columns + in + c, p.wh(l)(trained, Eigen::Index(c)));
+        for (std::size_t c = 0; c < H; ++c)
+          w.put(at.weights, row * columns + in + c, p.wh(l)(trained, Eigen::Index(c)));
       }
     }
   }
   for (std::size_t k = 0; k < nn::kOutputs; ++k) {
     w.put(w.layout().output_bias, k, p.by()(Eigen::Index(k)));
-    for (std::size_t j = 0; j < H; ++j) w.put(w.layout().output_weights, k * H + j, p.wy()(Eigen::Index(k), Eigen::Index(j)));
+    for (std::size_t j = 0; j < H; ++j)
+      w.put(w.layout().output_weights, k * H + j, p.wy()(Eigen::Index(k), Eigen::Index(j)));
   }
   return w.finish();
 }

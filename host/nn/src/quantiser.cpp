@@ -186,7 +186,8 @@ std::vector<std::uint8_t> export_int8_blob(const Parameters<float>& p, const Min
     std::vector<double> row(H);
     for (std::size_t j = 0; j < H; ++j) row[j] = p.wy()(Eigen::Index(k), Eigen::Index(j));
     const double scale = part_scale(row, 0, H, 1.0);
-    const std::vector<std::int32_t> codes = output_rounding.round_row(row, std::vector<double>(H, scale), fx::kWeightMax);
+    const std::vector<std::int32_t> codes =
+        output_rounding.round_row(row, std::vector<double>(H, scale), fx::kWeightMax);
     for (std::size_t j = 0; j < H; ++j) {
       w.put(w.layout().output_weights, k * H + fx::interleaved_offset(1, 0, j), static_cast<std::int8_t>(codes[j]));
     }
@@ -205,10 +206,10 @@ Quantised quantise(const nn::ModelView& v, const std::string& model_name, const 
     throw std::invalid_argument(model_name + " is already quantised: give the float model that `turner train` wrote");
   }
   if (data.hash != v.provenance.dataset_hash) {
-    throw std::invalid_argument(fmt::format(
-        "{} was trained on data with hash {:016x}, these demonstrations hash to {:016x}: calibrate on the "
-        "demonstrations the model was trained on",
-        model_name, v.provenance.dataset_hash, data.hash));
+    throw std::invalid_argument(
+        fmt::format("{} was trained on data with hash {:016x}, these demonstrations hash to {:016x}: calibrate on the "
+                    "demonstrations the model was trained on",
+                    model_name, v.provenance.dataset_hash, data.hash));
   }
   Quantised q;
   const Parameters<float> p = import_float_parameters(v);

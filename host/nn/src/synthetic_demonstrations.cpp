@@ -67,7 +67,8 @@ Pose leader_path(const Trial& trial, double t) {
   Pose q;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     q[i] = trial.poses[k][i] + s * (trial.poses[k + 1][i] - trial.poses[k][i]);
-    if (i != joint(3) && i != joint(8)) q[i] += 0.004 * std::sin(2 * std::numbers::pi * 0.7 * t + trial.tremor_phase[i]);
+    if (i != joint(3) && i != joint(8))
+      q[i] += 0.004 * std::sin(2 * std::numbers::pi * 0.7 * t + trial.tremor_phase[i]);
   }
   return q;
 }
@@ -92,7 +93,7 @@ dataset::Episode record(const Trial& trial, const std::string& id, const Positio
   const double derivative_pole = std::exp(-cutoff_rad_s * dt);
   const double encoder = 2 * std::numbers::pi / 4096;
   const double T = trial.duration_s;
-  const Pose contact = {0.0, 1.0, 0.0, 0.5, 0.0, 0.3, 0.0, 0.0};  // N·m per unit of contact
+  const Pose contact = {0.0, 1.0, 0.0, 0.5, 0.0, 0.3, 0.0, 0.0};   // N·m per unit of contact
   const Pose lever = {0.0, 0.30, 0.0, 0.20, 0.0, 0.08, 0.0, 0.0};  // [m]
   const double drag_Nm_s = 0.08;  // the turner's and the pancake's resistance to motion
   Pose follower = leader_path(trial, 0.0);
@@ -109,13 +110,15 @@ dataset::Episode record(const Trial& trial, const std::string& id, const Positio
     control::ArmResponse l{}, f{};
     for (std::size_t i = 0; i < kJointCount; ++i) {
       const bool moving = i != joint(3) && i != joint(8);
-      const double tau_f = moving ? -pressing * contact[i] - mass_kg * 9.81 * lever[i] * carried * std::cos(follower[i]) -
-                                        drag_Nm_s * omega_follower[i]
-                                  : 0.0;
+      const double tau_f = moving
+                               ? -pressing * contact[i] - mass_kg * 9.81 * lever[i] * carried * std::cos(follower[i]) -
+                                     drag_Nm_s * omega_follower[i]
+                               : 0.0;
       follower[i] = lag * follower[i] + (1 - lag) * leader[i] + tau_f / 2000.0;
       const double leader_now = std::round(leader[i] / encoder) * encoder;
       const double follower_now = std::round(follower[i] / encoder) * encoder;
-      omega_leader[i] = derivative_pole * omega_leader[i] + (1 - derivative_pole) * (leader_now - measured_leader[i]) / dt;
+      omega_leader[i] =
+          derivative_pole * omega_leader[i] + (1 - derivative_pole) * (leader_now - measured_leader[i]) / dt;
       omega_follower[i] =
           derivative_pole * omega_follower[i] + (1 - derivative_pole) * (follower_now - measured_follower[i]) / dt;
       measured_leader[i] = leader_now;

@@ -91,7 +91,8 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
   noisy.reserve(batch.size());
   for (const SequenceData* s : batch) {
     const auto index = static_cast<std::uint64_t>(s - training_.data());
-    SplitMix64 rng(c.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^ (0x9E3779B97F4A7C15ull * (index + 1)));
+    SplitMix64 rng(c.seed ^ (0x4E015Eull + 0x100000001B3ull * (state_.epoch + 1)) ^
+                   (0x9E3779B97F4A7C15ull * (index + 1)));
     SequenceData n = *s;
     // Drawn in this order: the offsets of x and y, one offset per follower input, the white
     // noise step by step, then the angle of the turn about the base, applied to the noisy
@@ -102,7 +103,8 @@ std::vector<SequenceData> Trainer::with_training_noise(const std::vector<const S
       }
     }
     if (c.offset_noise > 0.0) {
-      for (Eigen::Index i = 0; i < follower; ++i) n.inputs.row(i).array() += static_cast<float>(c.offset_noise * rng.gaussian());
+      for (Eigen::Index i = 0; i < follower; ++i)
+        n.inputs.row(i).array() += static_cast<float>(c.offset_noise * rng.gaussian());
     }
     if (c.input_noise > 0.0) {
       const auto sigma = static_cast<float>(c.input_noise);

@@ -16,14 +16,16 @@ TrainingState starting_state(const TrainingData& data, const RunOptions& o) {
   const std::filesystem::path checkpoint = o.folder / kCheckpointFile;
   if (!o.resume) {
     if (std::filesystem::exists(checkpoint)) {
-      throw std::invalid_argument(fmt::format("{} already holds a training run: pass --resume to continue it, or "
-                                              "choose another output folder",
-                                              o.folder.string()));
+      throw std::invalid_argument(
+          fmt::format("{} already holds a training run: pass --resume to continue it, or "
+                      "choose another output folder",
+                      o.folder.string()));
     }
     TrainingState s = fresh_training(o.config, NetShape::s2sm(o.config.layers, o.config.units), data.hash);
     if (o.initial) {
       if (!(o.initial->shape() == s.parameters.shape())) {
-        throw std::invalid_argument(fmt::format("the model to fine-tune is not {} x {}", o.config.layers, o.config.units));
+        throw std::invalid_argument(
+            fmt::format("the model to fine-tune is not {} x {}", o.config.layers, o.config.units));
       }
       s.parameters = *o.initial;
       s.best = *o.initial;
@@ -31,15 +33,15 @@ TrainingState starting_state(const TrainingData& data, const RunOptions& o) {
     return s;
   }
   if (!std::filesystem::exists(checkpoint)) {
-    throw std::invalid_argument(fmt::format("{} holds no checkpoint to resume: train without --resume first",
-                                            o.folder.string()));
+    throw std::invalid_argument(
+        fmt::format("{} holds no checkpoint to resume: train without --resume first", o.folder.string()));
   }
   TrainingState s = load_checkpoint(checkpoint);
   if (s.dataset_hash != data.hash) {
-    throw std::invalid_argument(fmt::format(
-        "{} was trained on other data (dataset hash {:016x}, this data {:016x}): resume with the same "
-        "demonstrations, or start a new run in another folder",
-        checkpoint.string(), s.dataset_hash, data.hash));
+    throw std::invalid_argument(
+        fmt::format("{} was trained on other data (dataset hash {:016x}, this data {:016x}): resume with the same "
+                    "demonstrations, or start a new run in another folder",
+                    checkpoint.string(), s.dataset_hash, data.hash));
   }
   if (o.max_epochs) s.config.max_epochs = *o.max_epochs;
   if (o.patience) s.config.patience = *o.patience;
@@ -69,9 +71,8 @@ RunResult run_training(const TrainingData& data, const RunOptions& o) {
   result.state = trainer.state();
   result.finished = trainer.finished();
   result.model = o.folder / kFloatModelFile;
-  const std::vector<std::uint8_t> blob = export_float_blob(result.state.best, data.normalisation,
-                                                           provenance_of(result.state, data.source),
-                                                           self_test_inputs(data));
+  const std::vector<std::uint8_t> blob = export_float_blob(
+      result.state.best, data.normalisation, provenance_of(result.state, data.source), self_test_inputs(data));
   write_file_atomically(result.model.string(), blob);
   const NetShape& s = result.state.shape;
   result.plot_problem = plot_loss_png(o.folder / "loss.csv", o.folder / "loss.png", result.state.best_epoch,

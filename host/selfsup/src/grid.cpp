@@ -10,8 +10,9 @@
 namespace turner::selfsup {
 
 std::string pattern_key(const Pattern& p) {
-  const std::string object = p.object.kind == sil::ObjectKind::pancake ? fmt::format("{:.0f}g", p.object.mass_kg * 1000.0)
-                                                                       : std::string(sil::object_name(p.object.kind));
+  const std::string object = p.object.kind == sil::ObjectKind::pancake
+                                 ? fmt::format("{:.0f}g", p.object.mass_kg * 1000.0)
+                                 : std::string(sil::object_name(p.object.kind));
   return fmt::format("{}-T{:g}-{}", sil::position_name(p.position), p.T_s, object);
 }
 

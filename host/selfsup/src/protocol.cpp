@@ -26,8 +26,9 @@ nn_host::TrainConfig Protocol::train_config(Training training, int threads) cons
     c.position_noise = 0.0;
     c.yaw_spread_rad = 0.0;
   }
-  const TrainingLength& length =
-      training == Training::original ? original : training == Training::round2 ? round2_fine_tune : fine_tune;
+  const TrainingLength& length = training == Training::original ? original
+                                 : training == Training::round2 ? round2_fine_tune
+                                                                : fine_tune;
   c.max_epochs = length.max_epochs;
   c.patience = length.patience;
   // A fine-tuned model already relies on its own predictions: no warm-up from teacher forcing.

@@ -11,9 +11,9 @@
 
 #include "turner/dataset/episode_file.hpp"
 #include "turner/selfsup/grid.hpp"
-#include "turner/sil/object_end.hpp"
 #include "turner/selfsup/trial_log.hpp"
 #include "turner/selfsup/trial_runner.hpp"
+#include "turner/sil/object_end.hpp"
 
 namespace turner::selfsup {
 namespace {
@@ -55,7 +55,7 @@ struct StageSummary {
   std::string stage;
   StageResults results;
   Count all, demonstrated, unlearned;
-  std::map<std::string, Count> by_object;  // "30g", "90g", "fried_egg"
+  std::map<std::string, Count> by_object;                               // "30g", "90g", "fried_egg"
   std::map<std::tuple<std::string, std::string, double>, Count> cells;  // object, position, T
   std::map<double, Timing> by_T;
   Timing timing;
@@ -93,7 +93,7 @@ std::optional<StageSummary> summarise(const fs::path& run, const std::string& st
       s.by_T[r.T_s].errors.push_back(r.completion_time_s - r.T_s);
     }
     if (!r.success) {
-      std::string how = r.end_mode == "safe" ? "SAFE (" + r.safe_reason + ")"
+      std::string how = r.end_mode == "safe"      ? "SAFE (" + r.safe_reason + ")"
                         : r.completion_time_s < 0 ? "no press on the tray"
                                                   : "pressed on the tray";
       if (const auto end = sil::describe_object_end(r.object_end)) how += fmt::format(", {}", *end);
@@ -116,7 +116,8 @@ const std::vector<std::string> kPositionRows[3] = {
     {"upper_left", "upper", "upper_right"}, {"left", "center", "right"}, {"lower_left", "lower", "lower_right"}};
 
 // Table III–V: rows are positions, columns commanded times; * marks the demonstrated cells.
-void success_table(std::ostream& md, const StageSummary& s, const std::string& object, const std::vector<double>& times) {
+void success_table(std::ostream& md, const StageSummary& s, const std::string& object,
+                   const std::vector<double>& times) {
   md << "| position |";
   for (double T : times) md << fmt::format(" {:g} s |", T);
   md << " all |\n|---|";
@@ -164,8 +165,10 @@ fs::path write_report(const fs::path& run, const Protocol& p) {
   const fs::path folder = run / "report";
   fs::create_directories(folder);
   const std::vector<std::pair<std::string, std::string>> models = {
-      {"eval-original", "original model"},       {"eval-round1", "self-supervised model 1"},
-      {"eval-round2", "self-supervised model 2"}, {"eval-round2-float", "model 2, float32 inference"},
+      {"eval-original", "original model"},
+      {"eval-round1", "self-supervised model 1"},
+      {"eval-round2", "self-supervised model 2"},
+      {"eval-round2-float", "model 2, float32 inference"},
       {"eval-ablation1", "ablation: model 1 with commanded-T labels"}};
   std::map<std::string, StageSummary> s;
   for (const auto& [stage, name] : models) {
@@ -179,18 +182,21 @@ fs::path write_report(const fs::path& run, const Protocol& p) {
   }
   std::ofstream md(folder / "report.md");
   md << "# Self-supervised learning of variable-speed scooping and carrying: SIL run\n\n";
-  md << fmt::format("Run folder `{}`, preset `{}`: S2SM LSTM {} × {}, the quantized (int8/int16) model the device "
-                    "runs, through the firmware's AUTONOMOUS mode in the SIL world. Grid: {} positions × {} times × "
-                    "{} masses × {} trials per model. Collection: each pattern that succeeded at least once is topped "
-                    "up to {} successes (at most {} attempts, evaluation trials included). Seed {}.\n\n",
-                    run.string(), p.preset, p.layers, p.units, p.positions.size(), p.times_s.size(), p.masses_kg.size(),
-                    p.trials, p.successes, p.max_attempts, p.seed);
+  md << fmt::format(
+      "Run folder `{}`, preset `{}`: S2SM LSTM {} × {}, the quantized (int8/int16) model the device "
+      "runs, through the firmware's AUTONOMOUS mode in the SIL world. Grid: {} positions × {} times × "
+      "{} masses × {} trials per model. Collection: each pattern that succeeded at least once is topped "
+      "up to {} successes (at most {} attempts, evaluation trials included). Seed {}.\n\n",
+      run.string(), p.preset, p.layers, p.units, p.positions.size(), p.times_s.size(), p.masses_kg.size(), p.trials,
+      p.successes, p.max_attempts, p.seed);
 
   md << "## Outcome against the paper\n\n";
   md << "| model | success | demonstrated cells | unlearned cells | mean t_f − T [s] | variance [s²] | mean abs. "
         "error [s] | paper success | paper mean error [s] |\n|---|---|---|---|---|---|---|---|---|\n";
   const std::map<std::string, std::pair<std::string, std::string>> paper = {
-      {"eval-original", {"40.2 %", "0.65"}}, {"eval-round1", {"81.6 %", "0.20"}}, {"eval-round2", {"85.7 %", "0.01 (var. 0.43)"}}};
+      {"eval-original", {"40.2 %", "0.65"}},
+      {"eval-round1", {"81.6 %", "0.20"}},
+      {"eval-round2", {"85.7 %", "0.01 (var. 0.43)"}}};
   for (const auto& [stage, name] : models) {
     if (!s.count(stage)) {
       md << fmt::format("| {} | not run | | | | | | | |\n", name);
@@ -207,17 +213,19 @@ fs::path write_report(const fs::path& run, const Protocol& p) {
 
   if (s.count("eval-round2") && s.count("eval-round2-float")) {
     const double a = s.at("eval-round2").all.percent(), b = s.at("eval-round2-float").all.percent();
-    md << fmt::format("**Fixed point vs float (model 2, same grid and placements):** {:.1f} % vs {:.1f} %, a difference "
-                      "of {:.1f} points.\n\n", a, b, a - b);
+    md << fmt::format(
+        "**Fixed point vs float (model 2, same grid and placements):** {:.1f} % vs {:.1f} %, a difference "
+        "of {:.1f} points.\n\n",
+        a, b, a - b);
   }
   if (s.count("eval-round1") && s.count("eval-ablation1")) {
     const StageSummary& r = s.at("eval-round1");
     const StageSummary& a = s.at("eval-ablation1");
-    md << fmt::format("**Labelling ablation (round 1's data, labels = commanded T instead of measured t_f):** success "
-                      "{:.1f} % vs {:.1f} % with measured labels; mean t_f − T {:+.2f} s (variance {:.2f}) vs {:+.2f} s "
-                      "(variance {:.2f}).\n\n",
-                      a.all.percent(), r.all.percent(), a.timing.mean(), a.timing.variance(), r.timing.mean(),
-                      r.timing.variance());
+    md << fmt::format(
+        "**Labelling ablation (round 1's data, labels = commanded T instead of measured t_f):** success "
+        "{:.1f} % vs {:.1f} % with measured labels; mean t_f − T {:+.2f} s (variance {:.2f}) vs {:+.2f} s "
+        "(variance {:.2f}).\n\n",
+        a.all.percent(), r.all.percent(), a.timing.mean(), a.timing.variance(), r.timing.mean(), r.timing.variance());
   }
 
   md << "## Success tables (like Tables III–V)\n\nCells: successes/trials; `*` marks the demonstrated positions and "
@@ -285,9 +293,10 @@ fs::path write_report(const fs::path& run, const Protocol& p) {
     for (const char* m : {"original", "round1", "round2", "ablation1", "fried_egg", "hamburger_steak"}) {
       const fs::path csv = run / "models" / m / "loss.csv";
       if (!fs::exists(csv)) continue;
-      series += fmt::format("{}'{}' using 1:3 with lines title '{} validation', '{}' using 1:2 with lines dt 2 title '{} "
-                            "training'",
-                            series.empty() ? "" : ", ", csv.string(), m, csv.string(), m);
+      series += fmt::format(
+          "{}'{}' using 1:3 with lines title '{} validation', '{}' using 1:2 with lines dt 2 title '{} "
+          "training'",
+          series.empty() ? "" : ", ", csv.string(), m, csv.string(), m);
     }
     if (!series.empty()) {
       const auto problem = plot(fmt::format(
@@ -336,13 +345,19 @@ fs::path write_report(const fs::path& run, const Protocol& p) {
   // Table VI.
   md << "## Untrained objects (like Table VI)\n\n| object | model 2 | after fine-tuning on the object | paper before | "
         "paper after |\n|---|---|---|---|---|\n";
-  for (const auto& [o, before, after] : {std::tuple{"fried_egg", "72.1 %", "78.8 %"}, std::tuple{"hamburger_steak", "73.1 %", "73.4 %"}}) {
+  for (const auto& [o, before, after] :
+       {std::tuple{"fried_egg", "72.1 %", "78.8 %"}, std::tuple{"hamburger_steak", "73.1 %", "73.4 %"}}) {
     const auto b = s.find(fmt::format("eval-{}-before", o));
     const auto a = s.find(fmt::format("eval-{}-after", o));
-    md << fmt::format("| {} | {} | {} | {} | {} |\n", o,
-                      b == s.end() ? "not run" : fmt::format("{:.1f} % ({}/{})", b->second.all.percent(), b->second.all.successes, b->second.all.trials),
-                      a == s.end() ? "not run" : fmt::format("{:.1f} % ({}/{})", a->second.all.percent(), a->second.all.successes, a->second.all.trials),
-                      before, after);
+    md << fmt::format(
+        "| {} | {} | {} | {} | {} |\n", o,
+        b == s.end()
+            ? "not run"
+            : fmt::format("{:.1f} % ({}/{})", b->second.all.percent(), b->second.all.successes, b->second.all.trials),
+        a == s.end()
+            ? "not run"
+            : fmt::format("{:.1f} % ({}/{})", a->second.all.percent(), a->second.all.successes, a->second.all.trials),
+        before, after);
   }
   md << "\n";
   if (!md) throw std::runtime_error("writing " + (folder / "report.md").string() + " failed");

@@ -28,7 +28,9 @@ namespace {
 // it): which option to give, without comparing two whole lists by eye.
 std::string setting_differences(const nlohmann::json& folder, const nlohmann::json& now) {
   std::string out;
-  auto value = [](const nlohmann::json& j, const std::string& key) { return j.contains(key) ? j[key].dump() : "absent"; };
+  auto value = [](const nlohmann::json& j, const std::string& key) {
+    return j.contains(key) ? j[key].dump() : "absent";
+  };
   std::vector<std::string> keys;
   for (const auto& [key, v] : folder.items()) keys.push_back(key);
   for (const auto& [key, v] : now.items()) {
@@ -117,13 +119,23 @@ class Run {
   }
 
   nlohmann::json protocol_json() const {
-    nlohmann::json j = {{"preset", p_.preset},   {"layers", p_.layers},     {"units", p_.units}, {"batch", p_.batch},
-            {"trials", p_.trials},   {"successes", p_.successes}, {"max_attempts", p_.max_attempts},
-            {"seed", p_.seed},       {"positions", p_.positions.size()}, {"times_s", p_.times_s},
-            {"masses_kg", p_.masses_kg}, {"input_noise", p_.input_noise},
-            {"position_noise", p_.position_noise}, {"offset_noise", p_.offset_noise},
-            {"yaw_spread_rad", p_.yaw_spread_rad}, {"fine_tune_epochs", p_.fine_tune.max_epochs},
-            {"round2_fine_tune_epochs", p_.round2_fine_tune.max_epochs}};
+    nlohmann::json j = {{"preset", p_.preset},
+                        {"layers", p_.layers},
+                        {"units", p_.units},
+                        {"batch", p_.batch},
+                        {"trials", p_.trials},
+                        {"successes", p_.successes},
+                        {"max_attempts", p_.max_attempts},
+                        {"seed", p_.seed},
+                        {"positions", p_.positions.size()},
+                        {"times_s", p_.times_s},
+                        {"masses_kg", p_.masses_kg},
+                        {"input_noise", p_.input_noise},
+                        {"position_noise", p_.position_noise},
+                        {"offset_noise", p_.offset_noise},
+                        {"yaw_spread_rad", p_.yaw_spread_rad},
+                        {"fine_tune_epochs", p_.fine_tune.max_epochs},
+                        {"round2_fine_tune_epochs", p_.round2_fine_tune.max_epochs}};
     // Runs made before these settings fine-tuned at 1e-3 with the position augmentation:
     // written always, so that such a run is refused rather than continued with another method.
     j["fine_tune_learning_rate"] = p_.fine_tune_learning_rate;
@@ -138,8 +150,8 @@ class Run {
   void check_folder() {
     fs::create_directories(s_.folder);
     const fs::path file = s_.folder / "run.json";
-    const nlohmann::json mine = {{"format", "turner-selfsup"}, {"format_version", kRunFormatVersion},
-                                 {"protocol", protocol_json()}};
+    const nlohmann::json mine = {
+        {"format", "turner-selfsup"}, {"format_version", kRunFormatVersion}, {"protocol", protocol_json()}};
     if (fs::exists(file)) {
       nlohmann::json theirs;
       try {
@@ -150,15 +162,16 @@ class Run {
                                  "): this folder is not a turner selfsup run; choose another --out");
       }
       if (theirs.value("format", "") != "turner-selfsup" || theirs.value("format_version", 0) != kRunFormatVersion) {
-        throw std::runtime_error(fmt::format("{} is a run of format {} version {}, this turner reads version {}: "
-                                             "start a new run in another folder",
-                                             file.string(), theirs.value("format", "?"), theirs.value("format_version", 0),
-                                             kRunFormatVersion));
+        throw std::runtime_error(fmt::format(
+            "{} is a run of format {} version {}, this turner reads version {}: "
+            "start a new run in another folder",
+            file.string(), theirs.value("format", "?"), theirs.value("format_version", 0), kRunFormatVersion));
       }
       if (theirs["protocol"] != mine["protocol"]) {
-        throw std::runtime_error(fmt::format("{} was made with other settings ({}): resume it with the same options, "
-                                             "or choose another --out",
-                                             file.string(), setting_differences(theirs["protocol"], mine["protocol"])));
+        throw std::runtime_error(
+            fmt::format("{} was made with other settings ({}): resume it with the same options, "
+                        "or choose another --out",
+                        file.string(), setting_differences(theirs["protocol"], mine["protocol"])));
       }
       return;
     }
@@ -260,7 +273,8 @@ class Run {
   StageResults run_stage(const std::string& stage, const Model& model, std::vector<PlannedTrial> trials,
                          sil::InferencePath path) {
     const StageResults before = load_results(stage_folder(s_.folder, stage));
-    for (const std::string& problem : before.problems) note("stage " + stage + ": skipped a damaged result line, " + problem);
+    for (const std::string& problem : before.problems)
+      note("stage " + stage + ": skipped a damaged result line, " + problem);
     std::size_t missing = 0;
     for (const PlannedTrial& t : trials) missing += before.by_id.count(t.id) == 0 ? 1 : 0;
     if (missing == 0) return before;
@@ -274,7 +288,9 @@ class Run {
     b.threads = s_.threads;
     b.shard = s_.shard;
     // The figures' examples (Fig. 14): every time at the centre, first attempt.
-    b.keep_always = [](const PlannedTrial& t) { return t.attempt == 1 && t.pattern.position == sil::GridPosition::center; };
+    b.keep_always = [](const PlannedTrial& t) {
+      return t.attempt == 1 && t.pattern.position == sil::GridPosition::center;
+    };
     begin(stage, 0);
     StageResults after = run_trials(b, e_.progress);
     end();
@@ -310,7 +326,8 @@ class Run {
       std::vector<PlannedTrial> wave;
       for (const Pattern& p : patterns) {
         const auto& have = found[pattern_key(p)];
-        if (!have.empty() && static_cast<int>(have.size()) < p_.successes) wave.push_back(plan_trial(stage, p, attempt));
+        if (!have.empty() && static_cast<int>(have.size()) < p_.successes)
+          wave.push_back(plan_trial(stage, p, attempt));
       }
       if (wave.empty()) break;
       const StageResults r = run_stage(stage, model, wave, sil::InferencePath::fixed_point);
@@ -323,11 +340,12 @@ class Run {
     std::size_t successful = 0;
     for (auto& [pattern, list] : found) {
       successful += list.empty() ? 0 : 1;
-      std::sort(list.begin(), list.end(), [](const TrialRecord& a, const TrialRecord& b) { return a.attempt < b.attempt; });
+      std::sort(list.begin(), list.end(),
+                [](const TrialRecord& a, const TrialRecord& b) { return a.attempt < b.attempt; });
       for (std::size_t i = 0; i < list.size() && static_cast<int>(i) < p_.successes; ++i) out.push_back(list[i]);
     }
-    note(fmt::format("{}: {} successful episodes from the {} of {} patterns that succeeded at least once", stage, out.size(),
-                     successful, patterns.size()));
+    note(fmt::format("{}: {} successful episodes from the {} of {} patterns that succeeded at least once", stage,
+                     out.size(), successful, patterns.size()));
     return out;
   }
 

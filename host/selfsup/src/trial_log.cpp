@@ -8,11 +8,11 @@ namespace turner::selfsup {
 namespace {
 
 nlohmann::json to_json(const TrialRecord& r) {
-  return {{"id", r.id},           {"pattern", r.pattern},     {"position", r.position},
-          {"T_s", r.T_s},         {"object", r.object},       {"mass_kg", r.mass_kg},
-          {"attempt", r.attempt}, {"success", r.success},     {"completion_time_s", r.completion_time_s},
-          {"on_tray", r.on_tray}, {"end_mode", r.end_mode},   {"safe_reason", r.safe_reason},
-          {"episode", r.episode},     {"object_end", r.object_end}};
+  return {{"id", r.id},           {"pattern", r.pattern},      {"position", r.position},
+          {"T_s", r.T_s},         {"object", r.object},        {"mass_kg", r.mass_kg},
+          {"attempt", r.attempt}, {"success", r.success},      {"completion_time_s", r.completion_time_s},
+          {"on_tray", r.on_tray}, {"end_mode", r.end_mode},    {"safe_reason", r.safe_reason},
+          {"episode", r.episode}, {"object_end", r.object_end}};
 }
 
 TrialRecord from_json(const nlohmann::json& j) {

@@ -31,7 +31,8 @@ StageResults run_trials(const TrialBatch& b, const std::function<void(std::size_
     ++owned;
     if (before.by_id.count(b.trials[i].id) == 0) todo.push_back(i);
   }
-  const std::string file = b.shard.whole() ? "results.jsonl" : fmt::format("results-{}of{}.jsonl", b.shard.index, b.shard.count);
+  const std::string file =
+      b.shard.whole() ? "results.jsonl" : fmt::format("results-{}of{}.jsonl", b.shard.index, b.shard.count);
   ResultWriter writer(folder / file);
   std::mutex mutex;
   std::size_t done = owned - todo.size();
@@ -43,7 +44,8 @@ StageResults run_trials(const TrialBatch& b, const std::function<void(std::size_
   };
   std::map<sil::SilSession*, Flashed> devices;
   sil::for_each_in_parallel(
-      todo.size(), b.threads, true, [&](std::size_t k) -> const sil::ObjectSpec& { return b.trials[todo[k]].pattern.object; },
+      todo.size(), b.threads, true,
+      [&](std::size_t k) -> const sil::ObjectSpec& { return b.trials[todo[k]].pattern.object; },
       [&](std::size_t k, sil::SilSession& session) {
         Flashed* slot = nullptr;
         {

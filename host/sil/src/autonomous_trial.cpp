@@ -66,7 +66,8 @@ namespace {
 
 template <typename Engine, typename Rig>
 class Device final : public AutonomousDevice::Parts {
-  using App = firmware::Application<typename Rig::Bus, hal::sil::PacketPipe, hal::RamFlash, hal::sil::ManualClock, Engine>;
+  using App =
+      firmware::Application<typename Rig::Bus, hal::sil::PacketPipe, hal::RamFlash, hal::sil::ManualClock, Engine>;
   using Store = typename App::Store;
 
  public:
@@ -99,10 +100,11 @@ class Device final : public AutonomousDevice::Parts {
     // The device names a model by the blob's own CRC (its identity), not the upload's.
     const auto view = nn::parse_model_blob(blob);
     if (!commit || !commit->active.present || !commit->active.confirmed || !view || commit->active.crc != view->crc) {
-      throw std::runtime_error(fmt::format("the device did not make the flashed model its active one (reply of {} bytes, "
-                                           "present {}, confirmed {}, CRC {:08x} for {:08x})",
-                                           reply.size(), commit && commit->active.present, commit && commit->active.confirmed,
-                                           commit ? commit->active.crc : 0u, view ? view->crc : 0u));
+      throw std::runtime_error(
+          fmt::format("the device did not make the flashed model its active one (reply of {} bytes, "
+                      "present {}, confirmed {}, CRC {:08x} for {:08x})",
+                      reply.size(), commit && commit->active.present, commit && commit->active.confirmed,
+                      commit ? commit->active.crc : 0u, view ? view->crc : 0u));
     }
     return commit->active;
   }
@@ -159,9 +161,12 @@ class Device final : public AutonomousDevice::Parts {
         detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
       }
       pipe_.telemetry.clear();
-      rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
-      if (truth.object_tray_contact_s < 0.0 && world.object_touches_tray()) truth.object_tray_contact_s = world.time() - t0;
-      if (truth.turner_tray_contact_s < 0.0 && world.turner_touches_tray()) truth.turner_tray_contact_s = world.time() - t0;
+      rig_.advance(kPeriod_s,
+                   [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+      if (truth.object_tray_contact_s < 0.0 && world.object_touches_tray())
+        truth.object_tray_contact_s = world.time() - t0;
+      if (truth.turner_tray_contact_s < 0.0 && world.turner_touches_tray())
+        truth.turner_tray_contact_s = world.time() - t0;
     }
     AutonomousOutcome out;
     const wire::Status status = app_->status();
@@ -178,7 +183,8 @@ class Device final : public AutonomousDevice::Parts {
       rig_.begin_period();
       app_->tick();
       app_->poll();
-      rig_.advance(kPeriod_s, [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
+      rig_.advance(kPeriod_s,
+                   [](double, const PerJoint<double>&, const PerJoint<double>&) { return PerJoint<double>{}; });
     }
     truth.object_on_tray = world.object_rests_on_tray();
     e.truth = truth;
@@ -238,8 +244,9 @@ class Device final : public AutonomousDevice::Parts {
 };
 
 template <typename Engine>
-std::unique_ptr<AutonomousDevice::Parts> make_device(SilSession& session, JointPath joints, const nn::ModelDims& capacity,
-                                                     std::size_t slot_bytes, const ServoParameters& servos) {
+std::unique_ptr<AutonomousDevice::Parts> make_device(SilSession& session, JointPath joints,
+                                                     const nn::ModelDims& capacity, std::size_t slot_bytes,
+                                                     const ServoParameters& servos) {
   if (joints == JointPath::dynamixel) {
     return std::make_unique<Device<Engine, DynamixelRig>>(session, capacity, slot_bytes, servos);
   }
@@ -248,19 +255,24 @@ std::unique_ptr<AutonomousDevice::Parts> make_device(SilSession& session, JointP
 
 }  // namespace
 
-AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model, JointPath joints,
-                                   const ServoParameters& servos)
+AutonomousDevice::AutonomousDevice(SilSession& session, InferencePath path, const nn::ModelDims& model,
+                                   JointPath joints, const ServoParameters& servos)
     : session_(session) {
-  const bool embedded = model.layers <= firmware::kEngineCapacity.layers && model.units <= firmware::kEngineCapacity.units;
+  const bool embedded =
+      model.layers <= firmware::kEngineCapacity.layers && model.units <= firmware::kEngineCapacity.units;
   const bool fixed = path == InferencePath::fixed_point;
   // The paper's 8 × 200 model: about 1.3 MB in int8, 5 MB in float.
   constexpr std::size_t kLargeSlotBytes = 32 * kSlotBytes;
   if (embedded) {
-    if (fixed) parts_ = make_device<firmware::DeviceEngine>(session, joints, firmware::kEngineCapacity, kSlotBytes, servos);
-    else parts_ = make_device<FloatEngine>(session, joints, firmware::kEngineCapacity, kFloatSlotBytes, servos);
+    if (fixed)
+      parts_ = make_device<firmware::DeviceEngine>(session, joints, firmware::kEngineCapacity, kSlotBytes, servos);
+    else
+      parts_ = make_device<FloatEngine>(session, joints, firmware::kEngineCapacity, kFloatSlotBytes, servos);
   } else {
-    if (fixed) parts_ = make_device<LargeFixedEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
-    else parts_ = make_device<LargeFloatEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
+    if (fixed)
+      parts_ = make_device<LargeFixedEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
+    else
+      parts_ = make_device<LargeFloatEngine>(session, joints, kLargest, kLargeSlotBytes, servos);
   }
 }
 

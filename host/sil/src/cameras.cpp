@@ -51,10 +51,22 @@ Cameras::Cameras(const World& world) : context_(std::make_unique<Context>()) {
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(c.display, &major, &minor) != EGL_TRUE) egl_failure("eglInitialize");
-  const EGLint attributes[] = {EGL_RED_SIZE,     8, EGL_GREEN_SIZE,        8,
-                               EGL_BLUE_SIZE,    8, EGL_ALPHA_SIZE,        8,
-                               EGL_DEPTH_SIZE,   24, EGL_STENCIL_SIZE,     8,
-                               EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+  const EGLint attributes[] = {EGL_RED_SIZE,
+                               8,
+                               EGL_GREEN_SIZE,
+                               8,
+                               EGL_BLUE_SIZE,
+                               8,
+                               EGL_ALPHA_SIZE,
+                               8,
+                               EGL_DEPTH_SIZE,
+                               24,
+                               EGL_STENCIL_SIZE,
+                               8,
+                               EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT,
+                               EGL_RENDERABLE_TYPE,
+                               EGL_OPENGL_BIT,
                                EGL_NONE};
   EGLConfig config{};
   EGLint configs = 0;
@@ -133,7 +145,8 @@ vision::Image Cameras::render(const World& world, CameraView view, std::vector<f
   return image;
 }
 
-std::vector<Cameras::Point> Cameras::points(const World& world, CameraView view, const std::vector<float>& depth_m) const {
+std::vector<Cameras::Point> Cameras::points(const World& world, CameraView view,
+                                            const std::vector<float>& depth_m) const {
   const mjModel* m = world.model();
   const mjData* d = world.data();
   const int id = mj_name2id(m, mjOBJ_CAMERA, camera_name(view));
@@ -175,8 +188,10 @@ vision::PixelPoint Cameras::project(const World& world, CameraView view, double 
 
 vision::Region Cameras::tray_region(const World& world) const {
   const double z = Tray::kSurfaceZ_m;
-  const auto a = project(world, CameraView::tray, Tray::kCenterX_m + Tray::kHalfX_m, Tray::kCenterY_m + Tray::kHalfY_m, z);
-  const auto b = project(world, CameraView::tray, Tray::kCenterX_m - Tray::kHalfX_m, Tray::kCenterY_m - Tray::kHalfY_m, z);
+  const auto a =
+      project(world, CameraView::tray, Tray::kCenterX_m + Tray::kHalfX_m, Tray::kCenterY_m + Tray::kHalfY_m, z);
+  const auto b =
+      project(world, CameraView::tray, Tray::kCenterX_m - Tray::kHalfX_m, Tray::kCenterY_m - Tray::kHalfY_m, z);
   return {static_cast<int>(std::ceil(std::min(a.u, b.u))), static_cast<int>(std::ceil(std::min(a.v, b.v))),
           static_cast<int>(std::floor(std::max(a.u, b.u))), static_cast<int>(std::floor(std::max(a.v, b.v)))};
 }

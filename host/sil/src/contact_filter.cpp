@@ -32,8 +32,8 @@ bool excluded_by_model(const mjModel* m, int g1, int g2) {
   const int weld2 = m->body_weldid[m->geom_bodyid[g2]];
   if (weld1 == weld2) return true;
   const bool filter_parent = (m->opt.disableflags & mjDSBL_FILTERPARENT) == 0 && weld1 != 0 && weld2 != 0;
-  return filter_parent && (weld1 == m->body_weldid[m->body_parentid[weld2]] ||
-                           weld2 == m->body_weldid[m->body_parentid[weld1]]);
+  return filter_parent &&
+         (weld1 == m->body_weldid[m->body_parentid[weld2]] || weld2 == m->body_weldid[m->body_parentid[weld1]]);
 }
 
 // The margin MuJoCo gives the pair, and a micrometre more so that rounding in the test below

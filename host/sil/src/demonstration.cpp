@@ -55,8 +55,8 @@ OperatorStyle human_style(double commanded_T_s, std::mt19937_64& rng) {
   OperatorStyle s;
   // The put lands at T·(1 + 0.021 + 0.078·z): over T = 4, 8, 12 s that is a mean error of
   // 0.17 s and a variance of 0.46 s², the paper's figures for its human demonstrators.
-  s.put_time_s = std::clamp(commanded_T_s * (1.0 + 0.021 + 0.078 * normal(rng)), TaskPlan::kMinPutTime_s,
-                            TaskPlan::kMaxPutTime_s);
+  s.put_time_s =
+      std::clamp(commanded_T_s * (1.0 + 0.021 + 0.078 * normal(rng)), TaskPlan::kMinPutTime_s, TaskPlan::kMaxPutTime_s);
   s.placement_dx_m = 0.003 * normal(rng);
   s.placement_dy_m = 0.003 * normal(rng);
   s.lift_height_m = 0.08 + 0.008 * normal(rng);
@@ -101,7 +101,7 @@ void SilSession::settle(double seconds) {
 void SilSession::calibrate_plate_camera() {
   const PerJoint<double> away{0.0, -0.2, 0.0, -2.1, 0.0, -0.7, 0.0, kGripperClosed_rad};
   const auto start = kinematics_->inverse(blade_pose({TaskPlan::home().x_m, TaskPlan::home().y_m, TaskPlan::home().z_m},
-                                                      0.0, TaskPlan::home().pitch_rad, 0.0),
+                                                     0.0, TaskPlan::home().pitch_rad, 0.0),
                                           away);
   std::vector<vision::PixelPoint> pixels;
   std::vector<vision::PlanePoint> positions;
@@ -243,13 +243,15 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
     const control::BilateralStep& step = loop.step();
     e.leader.push_back(step.leader.response);
     e.follower.push_back(step.follower.response);
-    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)], step.follower.response.omega[joint(2)],
-                    step.follower.response.tau[joint(2)]);
+    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)],
+                    step.follower.response.omega[joint(2)], step.follower.response.tau[joint(2)]);
     rig.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
       return human.torque(time, q, qd);
     });
-    if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray()) truth.object_tray_contact_s = world_->time();
-    if (truth.turner_tray_contact_s < 0.0 && world_->turner_touches_tray()) truth.turner_tray_contact_s = world_->time();
+    if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray())
+      truth.object_tray_contact_s = world_->time();
+    if (truth.turner_tray_contact_s < 0.0 && world_->turner_touches_tray())
+      truth.turner_tray_contact_s = world_->time();
   }
   truth.object_on_tray = world_->object_rests_on_tray();
   e.truth = truth;

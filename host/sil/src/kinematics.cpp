@@ -89,7 +89,7 @@ BladeKinematics::~BladeKinematics() {
 }
 
 BladeKinematics::PairTorques BladeKinematics::inverse_dynamics(const PerJoint<double>& q, const PerJoint<double>& qd,
-                                                              const PerJoint<double>& qdd) const {
+                                                               const PerJoint<double>& qdd) const {
   // Only the arms' joints are set: the object's coordinates stay at rest where the model
   // put them (zeroing the whole of mjData each call would cost more than the dynamics).
   struct Arm {

@@ -38,7 +38,8 @@ std::array<Link, 7> arm_links() {
       {0.185, "0 -1 0", kAngleMin_rad[3], kAngleMax_rad[3], 0.222, 0.026, 0.121},
       {0.121, "0 0 1", kAngleMin_rad[4], kAngleMax_rad[4], 0.207, 0.024, 0.129},
       {0.129, "0 -1 0", kAngleMin_rad[5], kAngleMax_rad[5], 0.140, 0.022, 0.019},
-      {0.019, "0 0 1", kAngleMin_rad[6], kAngleMax_rad[6], 0.121, 0.024, 0.005},  // the hand: kept compact, so it clears the plate as the turner scoops
+      {0.019, "0 0 1", kAngleMin_rad[6], kAngleMax_rad[6], 0.121, 0.024,
+       0.005},  // the hand: kept compact, so it clears the plate as the turner scoops
   }};
 }
 
@@ -135,8 +136,8 @@ std::string object_geoms(const ObjectSpec& o) {
   std::string g;
   // Rendered under the scene's lights these fall inside the paper's HSV range (V < 180).
   const char* colour = o.kind == ObjectKind::pancake ? "0.52 0.355 0.10 1"
-                       : egg                          ? "0.97 0.97 0.94 1"
-                                                      : "0.42 0.26 0.07 1";
+                       : egg                         ? "0.97 0.97 0.94 1"
+                                                     : "0.42 0.26 0.07 1";
   for (int k = 0; k < kSegments; ++k) {
     const double a0 = 2 * std::numbers::pi * k / kSegments;
     const double a1 = 2 * std::numbers::pi * (k + 1) / kSegments;
@@ -238,15 +239,17 @@ std::string world_mjcf(const ObjectSpec& object) {
   </actuator>
 </mujoco>
 )",
-      fmt::arg("px", HotPlate::kCenterX_m), fmt::arg("py", HotPlate::kCenterY_m), fmt::arg("phx", HotPlate::kHalfX_m), fmt::arg("phy", HotPlate::kHalfY_m),
-      fmt::arg("phxr", HotPlate::kHalfX_m + 0.004), fmt::arg("phyr", HotPlate::kHalfY_m + 0.004),
-      fmt::arg("pcz", HotPlate::kSurfaceZ_m + 0.55), fmt::arg("gx", kGridCenterX_m), fmt::arg("gy", kGridCenterY_m), fmt::arg("tcz", Tray::kSurfaceZ_m + 0.50),
+      fmt::arg("px", HotPlate::kCenterX_m), fmt::arg("py", HotPlate::kCenterY_m), fmt::arg("phx", HotPlate::kHalfX_m),
+      fmt::arg("phy", HotPlate::kHalfY_m), fmt::arg("phxr", HotPlate::kHalfX_m + 0.004),
+      fmt::arg("phyr", HotPlate::kHalfY_m + 0.004), fmt::arg("pcz", HotPlate::kSurfaceZ_m + 0.55),
+      fmt::arg("gx", kGridCenterX_m), fmt::arg("gy", kGridCenterY_m), fmt::arg("tcz", Tray::kSurfaceZ_m + 0.50),
       fmt::arg("pz2", HotPlate::kSurfaceZ_m / 2), fmt::arg("rh", (HotPlate::kSurfaceZ_m + rim) / 2),
       fmt::arg("rz", (HotPlate::kSurfaceZ_m + rim) / 2), fmt::arg("mup", object.friction),
       fmt::arg("tx", Tray::kCenterX_m), fmt::arg("ty", Tray::kCenterY_m), fmt::arg("thx", Tray::kHalfX_m),
       fmt::arg("thy", Tray::kHalfY_m), fmt::arg("tz2", Tray::kSurfaceZ_m / 2),
-      fmt::arg("tlh", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2), fmt::arg("tlz", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2),
-      fmt::arg("object", object_geoms(object)), fmt::arg("follower", arm(mjcf_names::kFollowerPrefix, true)),
+      fmt::arg("tlh", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2),
+      fmt::arg("tlz", (Tray::kSurfaceZ_m + Tray::kLipHeight_m) / 2), fmt::arg("object", object_geoms(object)),
+      fmt::arg("follower", arm(mjcf_names::kFollowerPrefix, true)),
       fmt::arg("fa", actuators(mjcf_names::kFollowerPrefix)));
 }
 
@@ -269,8 +272,7 @@ std::string leader_mjcf() {
   </actuator>
 </mujoco>
 )",
-      fmt::arg("leader", arm(mjcf_names::kLeaderPrefix, false)),
-      fmt::arg("la", actuators(mjcf_names::kLeaderPrefix)));
+      fmt::arg("leader", arm(mjcf_names::kLeaderPrefix, false)), fmt::arg("la", actuators(mjcf_names::kLeaderPrefix)));
 }
 
 mjModel* load_mjcf(const std::string& xml) {

@@ -1,8 +1,8 @@
 #include "turner/sil/operator.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -130,8 +130,8 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
     std::optional<PerJoint<double>> solved;
     for (int attempt = 0; attempt < 6 && !solved; ++attempt) {
       const double keep = 1.0 - 0.15 * attempt;
-      solved = kinematics.inverse(
-          blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, keep * w.pitch_rad, keep * w.roll_rad), seed);
+      solved =
+          kinematics.inverse(blade_pose({w.x_m, w.y_m, w.z_m}, w.yaw_rad, keep * w.pitch_rad, keep * w.roll_rad), seed);
     }
     if (!solved) {
       throw std::runtime_error("the task plan leaves the follower's reach at t = " + std::to_string(t) + " s (" +
@@ -148,7 +148,8 @@ JointTrajectory plan_joint_motion(const TaskPlan& plan, const BladeKinematics& k
   return JointTrajectory(kPlanPeriod_s, std::move(q));
 }
 
-JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& follower_plan, const control::Gains& gains) {
+JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& follower_plan,
+                               const control::Gains& gains) {
   const auto samples = static_cast<std::size_t>(std::ceil(follower_plan.duration_s() / kPlanPeriod_s)) + 1;
   std::vector<PerJoint<double>> leader;
   leader.reserve(samples);

@@ -11,10 +11,22 @@ PlanarPosition grid_position(GridPosition p) {
   int up = 0;
   int left = 0;
   switch (p) {
-    case GridPosition::lower_left: up = -1; left = 1; break;
-    case GridPosition::upper_left: up = 1; left = 1; break;
-    case GridPosition::lower_right: up = -1; left = -1; break;
-    case GridPosition::upper_right: up = 1; left = -1; break;
+    case GridPosition::lower_left:
+      up = -1;
+      left = 1;
+      break;
+    case GridPosition::upper_left:
+      up = 1;
+      left = 1;
+      break;
+    case GridPosition::lower_right:
+      up = -1;
+      left = -1;
+      break;
+    case GridPosition::upper_right:
+      up = 1;
+      left = -1;
+      break;
     case GridPosition::center: break;
     case GridPosition::left: left = 1; break;
     case GridPosition::lower: up = -1; break;
@@ -52,7 +64,8 @@ bool on_plate(PlanarPosition p, double radius_m, double margin_m) {
 }
 
 bool over_plate(double x_m, double y_m) {
-  return std::abs(x_m - HotPlate::kCenterX_m) < HotPlate::kHalfX_m && std::abs(y_m - HotPlate::kCenterY_m) < HotPlate::kHalfY_m;
+  return std::abs(x_m - HotPlate::kCenterX_m) < HotPlate::kHalfX_m &&
+         std::abs(y_m - HotPlate::kCenterY_m) < HotPlate::kHalfY_m;
 }
 
 bool over_tray(double x_m, double y_m, double margin_m) {
@@ -94,8 +107,7 @@ ObjectKind parse_object(std::string_view name) {
   for (const ObjectKind k : {ObjectKind::pancake, ObjectKind::fried_egg, ObjectKind::hamburger_steak}) {
     if (object_name(k) == name) return k;
   }
-  throw std::invalid_argument("unknown object '" + std::string(name) +
-                              "': use pancake, fried_egg or hamburger_steak");
+  throw std::invalid_argument("unknown object '" + std::string(name) + "': use pancake, fried_egg or hamburger_steak");
 }
 
 }  // namespace turner::sil

@@ -19,7 +19,8 @@ ServoParameters crane_x7_servos_in_current_steps() {
   ServoParameters p = crane_x7_servos();
   const hal::dynamixel::ArmServoConfig dxl = hal::dynamixel::crane_x7_servos();
   for (std::size_t i = 0; i < kJointCount; ++i) {
-    p.torque_step[i] = static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) * static_cast<double>(hal::dynamixel::kCurrentUnit_A);
+    p.torque_step[i] = static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) *
+                       static_cast<double>(hal::dynamixel::kCurrentUnit_A);
   }
   return p;
 }

@@ -21,8 +21,12 @@ GravityFit identify_gravity(const World& world, ArmSide arm) {
   const mjModel* m = world.model(arm);
   mjData* d = mj_makeData(m);
   const std::string prefix = arm == ArmSide::leader ? mjcf_names::kLeaderPrefix : mjcf_names::kFollowerPrefix;
-  auto dof = [&](int n) { return m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())]; };
-  auto qadr = [&](int n) { return m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())]; };
+  auto dof = [&](int n) {
+    return m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())];
+  };
+  auto qadr = [&](int n) {
+    return m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, (prefix + "joint" + std::to_string(n)).c_str())];
+  };
   // Poses over the working range of θ2 and θ4, the wrist in its working posture; at rest the
   // bias force is the gravity load m(θ) of eqs. (10) and (12).
   std::vector<std::array<double, 3>> rows2, rows4;  // features…, load
@@ -54,7 +58,8 @@ GravityFit identify_gravity(const World& world, ArmSide arm) {
   }
   const Eigen::Vector2d m12 = a2.colPivHouseholderQr().solve(b2);
   const double m3 = a4.dot(b4) / a4.dot(a4);
-  const double residual = std::sqrt(((a2 * m12 - b2).squaredNorm() + (a4 * m3 - b4).squaredNorm()) / (2.0 * static_cast<double>(n)));
+  const double residual =
+      std::sqrt(((a2 * m12 - b2).squaredNorm() + (a4 * m3 - b4).squaredNorm()) / (2.0 * static_cast<double>(n)));
   return {{static_cast<float>(m12(0)), static_cast<float>(m12(1)), static_cast<float>(m3)}, residual};
 }
 

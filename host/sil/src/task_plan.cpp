@@ -44,8 +44,9 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
                                 ") m is off the hot plate");
   }
   if (!(style.put_time_s >= kMinPutTime_s && style.put_time_s <= kMaxPutTime_s)) {
-    throw std::invalid_argument("completion time " + std::to_string(style.put_time_s) + " s is outside what the plan supports (" +
-                                std::to_string(kMinPutTime_s) + " to " + std::to_string(kMaxPutTime_s) + " s)");
+    throw std::invalid_argument("completion time " + std::to_string(style.put_time_s) +
+                                " s is outside what the plan supports (" + std::to_string(kMinPutTime_s) + " to " +
+                                std::to_string(kMaxPutTime_s) + " s)");
   }
   const double T = style.put_time_s;
   const double* j = style.phase_jitter;
@@ -109,8 +110,8 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double over = -0.02;  // blade centre before the tray centre, along the blade
   const double carry_z = (1.0 - hurry) * (tray_z + 0.07) + hurry * (plate + hurried_height);
   const double carry_pitch = (1.0 - hurry) * 0.15 + hurry * style.lift_pitch_rad;
-  const BladeWaypoint above_tray{Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, carry_z, azimuth,
-                                 carry_pitch, 0.0};
+  const BladeWaypoint above_tray{
+      Tray::kCenterX_m + over * ux, Tray::kCenterY_m + over * uy, carry_z, azimuth, carry_pitch, 0.0};
   constexpr double kPutPitch = -0.18;
   // Blade centre height at which the tip (half a blade ahead, pitched down) meets the tray.
   const double tip_drop = half_blade * std::sin(-kPutPitch);
@@ -146,7 +147,8 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   const double stop_depth = 0.5 * kPutSpeed_m_s * kStop_s;
   BladeWaypoint pressed_in = pressed;
   pressed_in.z_m += stop_depth;
-  add((kFinalApproach_m + kPutPress_m - stop_depth) / kPutSpeed_m_s, pressed_in, TaskPhase::put, false, Profile::steady);
+  add((kFinalApproach_m + kPutPress_m - stop_depth) / kPutSpeed_m_s, pressed_in, TaskPhase::put, false,
+      Profile::steady);
   add(kStop_s, pressed, TaskPhase::put, false, Profile::leave_moving, kPutSpeed_m_s * kStop_s / stop_depth);
   add(0.2, pressed, TaskPhase::put);
   // The hand eases off before pulling the turner out from under the object.

@@ -66,7 +66,8 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
                                 ") m is off the hot plate: its centre must lie within ±" +
                                 std::to_string(HotPlate::kHalfX_m - object_.radius_m - 0.005) + " m in x and ±" +
                                 std::to_string(HotPlate::kHalfY_m - object_.radius_m - 0.005) + " m in y of (" +
-                                std::to_string(HotPlate::kCenterX_m) + ", " + std::to_string(HotPlate::kCenterY_m) + ")");
+                                std::to_string(HotPlate::kCenterX_m) + ", " + std::to_string(HotPlate::kCenterY_m) +
+                                ")");
   }
   for (const ArmSide arm : {ArmSide::leader, ArmSide::follower}) {
     mjModel* m = model(arm);
@@ -78,7 +79,8 @@ void World::reset(const PerJoint<double>& leader, const PerJoint<double>& follow
     const int twin = require_id(m, mjOBJ_JOINT, std::string(prefix(arm)) + "finger_b");
     d->qpos[m->jnt_qposadr[twin]] = -angles[joint(8)];
   }
-  const double lowest = object_.kind == ObjectKind::hamburger_steak ? 0.004 : (object_.kind == ObjectKind::fried_egg ? 0.002 : 0.0025);
+  const double lowest =
+      object_.kind == ObjectKind::hamburger_steak ? 0.004 : (object_.kind == ObjectKind::fried_egg ? 0.002 : 0.0025);
   double* q = data_->qpos + object_qpos_;
   q[0] = object.x_m;
   q[1] = object.y_m;

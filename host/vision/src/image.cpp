@@ -25,7 +25,8 @@ void write_png(const Image& image, const std::filesystem::path& path) {
     throw std::runtime_error("cannot write " + path.string() + ": the image has no pixels or a wrong size");
   }
   File file(std::fopen(path.c_str(), "wb"));
-  if (!file) throw std::runtime_error("cannot create " + path.string() + ": check that its folder exists and is writable");
+  if (!file)
+    throw std::runtime_error("cannot create " + path.string() + ": check that its folder exists and is writable");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_failure, nullptr);
   png_infop info = png_create_info_struct(png);
   try {
@@ -59,7 +60,8 @@ Image read_png(const std::filesystem::path& path) {
     image.width = static_cast<int>(png_get_image_width(png, info));
     image.height = static_cast<int>(png_get_image_height(png, info));
     image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-    for (int y = 0; y < image.height; ++y) png_read_row(png, &image.rgb[static_cast<std::size_t>(y) * image.width * 3], nullptr);
+    for (int y = 0; y < image.height; ++y)
+      png_read_row(png, &image.rgb[static_cast<std::size_t>(y) * image.width * 3], nullptr);
   } catch (const std::exception& e) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw std::runtime_error("cannot read " + path.string() + " as PNG: " + e.what());

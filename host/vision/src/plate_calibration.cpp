@@ -6,7 +6,8 @@
 
 namespace turner::vision {
 
-PlateCalibration PlateCalibration::fit(const std::vector<PixelPoint>& pixels, const std::vector<PlanePoint>& positions) {
+PlateCalibration PlateCalibration::fit(const std::vector<PixelPoint>& pixels,
+                                       const std::vector<PlanePoint>& positions) {
   if (pixels.size() != positions.size() || pixels.size() < 3) {
     throw std::invalid_argument("plate calibration needs at least three object positions with a centroid each");
   }

@@ -209,7 +209,8 @@ TEST(DynamixelRig, AHardwareErrorPutsTheFirmwareInSafeAtTheNextPeriod) {
   EXPECT_EQ(s.joint_fault.code, 0x04) << "the Hardware Error Status bits, read back";
   EXPECT_EQ(s.mode, wire::Mode::safe);
   // Idle leaves SAFE, but the servo still reports its error: SAFE again at the next period.
-  d.pipe.to_device.push_back({2, static_cast<std::uint8_t>(wire::MessageType::set_mode), static_cast<std::uint8_t>(wire::Mode::idle)});
+  d.pipe.to_device.push_back(
+      {2, static_cast<std::uint8_t>(wire::MessageType::set_mode), static_cast<std::uint8_t>(wire::Mode::idle)});
   d.app->poll();
   d.pipe.to_host.clear();
   d.tick();

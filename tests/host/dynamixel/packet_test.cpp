@@ -84,7 +84,8 @@ TEST(DynamixelPacket, EncodesAndDecodesTheManualsStatusExamples) {
   const auto sync_reply_2 = hex("FF FF FD 00 02 08 00 55 00 1F 08 00 00 BA BE");
   const auto write_reply = hex("FF FF FD 00 01 04 00 55 00 A1 0C");
   std::vector<std::uint8_t> stream;
-  for (const auto* p : {&ping_reply, &read_reply, &sync_reply_2, &write_reply}) stream.insert(stream.end(), p->begin(), p->end());
+  for (const auto* p : {&ping_reply, &read_reply, &sync_reply_2, &write_reply})
+    stream.insert(stream.end(), p->begin(), p->end());
   const Decoded d = decode_all(stream);
   ASSERT_EQ(d.packets.size(), 4u);
   EXPECT_TRUE(d.errors.empty());

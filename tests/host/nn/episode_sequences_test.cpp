@@ -87,7 +87,8 @@ TEST(EpisodeSequences, EmptySetIsRefused) { expect_refusal({}, "the training set
 TEST(EpisodeSequences, InconsistentEpisodesAreRefusedByName) {
   dataset::Episode lengths = counting_episode(40, "short-leader");
   lengths.leader.pop_back();
-  expect_refusal({counting_episode(40), lengths}, "episode 'short-leader': the leader has 39 samples and the follower 40");
+  expect_refusal({counting_episode(40), lengths},
+                 "episode 'short-leader': the leader has 39 samples and the follower 40");
 
   dataset::Episode nan = counting_episode(40, "nan-torque");
   nan.follower[7].tau[4] = std::numeric_limits<float>::quiet_NaN();

@@ -38,8 +38,8 @@ TEST_F(Blob, FloatBlobRunsLikeTheTrainersNetwork) {
   for (std::size_t k = 0; k < walks[0].steps(); ++k) {
     model.step(walks[0].input(k));
     for (std::size_t o = 0; o < nn::kOutputs; ++o) {
-      worst = std::max(worst, std::abs(model.output_normalised()[o] -
-                                       bptt.predictions()(Eigen::Index(o), Eigen::Index(k))));
+      worst = std::max(worst,
+                       std::abs(model.output_normalised()[o] - bptt.predictions()(Eigen::Index(o), Eigen::Index(k))));
     }
   }
   EXPECT_LT(worst, 2e-5f);
@@ -117,7 +117,8 @@ TEST_F(Blob, TruncatedBlobIsRefused) {
 
 TEST_F(Blob, DimensionsBeyondCapacityAreRefused) {
   expect_field(refusal(float_bytes, set<std::uint32_t>(h::kLayers, 9)), nn::blob::Field::layers, "is 9, outside 1..8");
-  expect_field(refusal(float_bytes, set<std::uint32_t>(h::kUnits, 300)), nn::blob::Field::units, "is 300, outside 4..256");
+  expect_field(refusal(float_bytes, set<std::uint32_t>(h::kUnits, 300)), nn::blob::Field::units,
+               "is 300, outside 4..256");
   expect_field(refusal(float_bytes, set<std::uint32_t>(h::kUnits, 10)), nn::blob::Field::units, "not a multiple of 4");
   expect_field(refusal(float_bytes, set<std::uint32_t>(h::kInputs, 20)), nn::blob::Field::inputs, "is 20, expected 24");
   expect_field(refusal(float_bytes, set<std::uint32_t>(h::kUnits, 12)), nn::blob::Field::total_bytes, "expected");
@@ -135,7 +136,8 @@ TEST_F(Blob, NonFiniteValuesAreRefusedWhereTheyAre) {
   expect_field(refusal(float_bytes, set<float>(at.input_max + 4 * 3, inf)), nn::blob::Field::normalisation,
                "not a finite number");
   expect_field(refusal(float_bytes, set<float>(at.output_bias, nan)), nn::blob::Field::output_bias, "not a finite");
-  expect_field(refusal(float_bytes, set<float>(at.test_outputs + 8, nan)), nn::blob::Field::test_outputs, "not a finite");
+  expect_field(refusal(float_bytes, set<float>(at.test_outputs + 8, nan)), nn::blob::Field::test_outputs,
+               "not a finite");
   expect_field(refusal(float_bytes, set<float>(at.input_min + 4 * 5, 100.0f)), nn::blob::Field::normalisation,
                "minimum not below its maximum");
 }

@@ -38,10 +38,10 @@ TEST_F(SineTask, LossFallsAHundredfold) {
   for (int epoch = 0; epoch < 500; ++epoch) trainer.run_epoch();
   const double final_loss = trainer.loss(trainer.state().best, training);
   const double validation_loss = trainer.loss(trainer.state().best, validation);
-  std::printf("sine task, 2 x 16, S2SM feedback: training MSE %.3e -> %.3e (%.0fx) in %zu epochs, best epoch %zu; "
-              "validation %.3e\n",
-              initial, final_loss, initial / final_loss, trainer.state().epoch, trainer.state().best_epoch,
-              validation_loss);
+  std::printf(
+      "sine task, 2 x 16, S2SM feedback: training MSE %.3e -> %.3e (%.0fx) in %zu epochs, best epoch %zu; "
+      "validation %.3e\n",
+      initial, final_loss, initial / final_loss, trainer.state().epoch, trainer.state().best_epoch, validation_loss);
   EXPECT_LT(final_loss, initial / 100.0);
   EXPECT_LT(validation_loss, initial / 30.0);
 }

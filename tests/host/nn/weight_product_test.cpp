@@ -26,7 +26,8 @@ Matrix<S> random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937& rng)
 
 // Every variant the training uses, on column blocks inside larger matrices as BPTT passes them.
 template <typename S>
-::testing::AssertionResult same_bits_as_eigen(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols, std::mt19937& rng) {
+::testing::AssertionResult same_bits_as_eigen(Eigen::Index rows, Eigen::Index depth, Eigen::Index cols,
+                                              std::mt19937& rng) {
   const Matrix<S> w = random_matrix<S>(rows, depth, rng);
   const Eigen::Map<const Matrix<S>> w_map(w.data(), rows, depth);
   const Matrix<S> x = random_matrix<S>(depth, cols + 3, rng);

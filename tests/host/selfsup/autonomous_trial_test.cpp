@@ -84,8 +84,8 @@ TEST(AutonomousTrial, RefusesABlobTheDeviceEngineCannotRun) {
   s.inputs.assign(4 * nn::kInputs, 0.5f);
   s.targets.assign(4 * nn::kOutputs, 0.0f);
   // A float blob is not the device engine's scheme: refused at commit, not run.
-  const std::vector<std::uint8_t> floating =
-      nn_host::export_float_blob(p, ranges_around(kSilHome, 0.02f), {1, 1, 1, 0.01f, "x"}, nn_host::test_models::first_inputs(s, 4));
+  const std::vector<std::uint8_t> floating = nn_host::export_float_blob(
+      p, ranges_around(kSilHome, 0.02f), {1, 1, 1, 0.01f, "x"}, nn_host::test_models::first_inputs(s, 4));
   EXPECT_THROW(device.flash(floating), std::runtime_error);
 }
 

@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "turner/selfsup/grid.hpp"
-#include "turner/sil/demonstration_set.hpp"
 #include "turner/selfsup/selfsup_run.hpp"
 #include "turner/selfsup/trial_log.hpp"
+#include "turner/sil/demonstration_set.hpp"
 
 namespace turner {
 namespace {

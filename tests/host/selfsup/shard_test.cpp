@@ -1,9 +1,9 @@
 // A stage split over two shards and merged gives the same results as one unsharded run.
 #include <gtest/gtest.h>
 
+#include "../wire/test_blobs.hpp"
 #include "turner/selfsup/selfsup_run.hpp"
 #include "turner/selfsup/trial_runner.hpp"
-#include "../wire/test_blobs.hpp"
 
 namespace turner {
 namespace {

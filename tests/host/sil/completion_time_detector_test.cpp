@@ -65,7 +65,7 @@ TEST(CompletionTimeDetector, SlowPutReportsTheContactNotTheBasinOrTheCrossing) {
   ASSERT_TRUE(found.has_value());
   ASSERT_TRUE(d.crossing_time().has_value());
   EXPECT_GT(*d.crossing_time(), 3.2f);  // the crossing itself lags the contact
-  EXPECT_GE(*found, 3.0f);               // not the basin's start, 60 ms before
+  EXPECT_GE(*found, 3.0f);              // not the basin's start, 60 ms before
   EXPECT_LE(*found, 3.0f + kWithin_s);
 }
 
@@ -143,7 +143,8 @@ TEST(CompletionTimeDetector, PressSignFollowsTheJointConvention) {
   // Positive torque is lifting, not pressing, for this convention: never a put.
   EXPECT_FALSE(run(d, [](float t) { return slow_put(t, 1.0f); }).has_value());
   d.reset();
-  const auto found = run(d, [](float t) { return slow_put(t, 1.0f); }, -1.0f);
+  const auto found = run(
+      d, [](float t) { return slow_put(t, 1.0f); }, -1.0f);
   ASSERT_TRUE(found.has_value());
   EXPECT_GE(*found, 1.0f);
   EXPECT_LE(*found, 1.0f + kWithin_s);

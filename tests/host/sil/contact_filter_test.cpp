@@ -35,7 +35,8 @@ std::string pair_model(const char* a, const char* b, double margin) {
     <geom type="plane" size="1 1 0.01"/>
     <body><freejoint/><geom )") +
          a + R"(/></body>
-    <body><freejoint/><geom )" + b + " margin=\"" + std::to_string(margin) + R"("/></body>
+    <body><freejoint/><geom )" +
+         b + " margin=\"" + std::to_string(margin) + R"("/></body>
   </worldbody></mujoco>)";
 }
 
@@ -91,10 +92,12 @@ TEST(ContactFilter, NeverDiscardsAPairTheNarrowPhaseFindsTouching) {
           mjcb_contactfilter = filter;
           std::memcpy(d->qpos, pose.data(), sizeof(pose));
           const Contacts filtered = collide(m, d);
-          ASSERT_EQ(filtered.count, unfiltered.count) << a << " / " << b << ", margin " << margin << ", trial " << trial;
+          ASSERT_EQ(filtered.count, unfiltered.count)
+              << a << " / " << b << ", margin " << margin << ", trial " << trial;
           ASSERT_EQ(filtered.bytes, unfiltered.bytes) << a << " / " << b << ", trial " << trial;
           bool pair_touches = false;
-          for (int c = 0; c < d->ncon; ++c) pair_touches = pair_touches || (d->contact[c].geom1 != 0 && d->contact[c].geom2 != 0);
+          for (int c = 0; c < d->ncon; ++c)
+            pair_touches = pair_touches || (d->contact[c].geom1 != 0 && d->contact[c].geom2 != 0);
           touching += pair_touches ? 1 : 0;
           EXPECT_FALSE(pair_touches && verdict) << a << " / " << b << ", trial " << trial;
           if (!pair_touches) {
@@ -140,7 +143,8 @@ TEST(ContactFilter, ADemonstrationIsTheSameBitForBitWithAndWithoutIt) {
   // A fast put of the heavy pancake: scooping, carrying and a hard landing on the tray.
   DemonstrationCondition c = paper_demonstration_set().front();
   for (const DemonstrationCondition& k : paper_demonstration_set()) {
-    if (k.position == GridPosition::lower_right && k.commanded_T_s == 4.0 && k.object.mass_kg == 0.09 && k.trial == 1) c = k;
+    if (k.position == GridPosition::lower_right && k.commanded_T_s == 4.0 && k.object.mass_kg == 0.09 && k.trial == 1)
+      c = k;
   }
   const DemonstrationSpec spec = to_spec(c, 1);
   const fs::path dir = fs::temp_directory_path() / "turner_contact_filter_test";

@@ -215,7 +215,8 @@ TEST(Manifest, BadManifestsAreNamed) {
   m.add(entry("a", Split::train));
   m.save(dir);
   std::string text = contents(file);
-  const auto at = text.find("\"validation\"") != std::string::npos ? text.find("\"validation\"") : text.find("\"train\"");
+  const auto at =
+      text.find("\"validation\"") != std::string::npos ? text.find("\"validation\"") : text.find("\"train\"");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 7, "\"tests\"");
   { std::ofstream(file) << text; }

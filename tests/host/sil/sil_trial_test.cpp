@@ -10,9 +10,9 @@
 #include "turner/dataset/episode_file.hpp"
 #include "turner/sil/demonstration.hpp"
 #include "turner/sil/demonstration_set.hpp"
-#include "turner/sil/task_plan.hpp"
 #include "turner/sil/operator.hpp"
 #include "turner/sil/scene.hpp"
+#include "turner/sil/task_plan.hpp"
 #include "turner/sil/world.hpp"
 
 #include <mujoco/mujoco.h>

@@ -21,7 +21,8 @@ TEST(Hsv, MatchesOpenCvScales) {
 }
 
 TEST(HsvMask, ThePapersRangeKeepsPancakeAndRejectsPlateTrayAndTooBrightOrange) {
-  Image img{4, 1, {165, 113, 32, /* pancake */ 30, 30, 32, /* plate */ 230, 232, 240, /* tray */ 220, 150, 40 /* v > 180 */}};
+  Image img{
+      4, 1, {165, 113, 32, /* pancake */ 30, 30, 32, /* plate */ 230, 232, 240, /* tray */ 220, 150, 40 /* v > 180 */}};
   const Mask m = binarise(img, HsvRange{});
   EXPECT_EQ(m.count, 1);
   EXPECT_DOUBLE_EQ(m.cx, 0.0);

@@ -22,7 +22,8 @@ inline nn_host::MinMax ranges_around(const std::array<float, 7>& theta, float sp
 }
 
 // A 2 × 16 int8 model over those ranges, calibrated on their midpoints.
-inline std::vector<std::uint8_t> holding_int8_model(const nn_host::MinMax& m, std::uint64_t seed, const std::string& label) {
+inline std::vector<std::uint8_t> holding_int8_model(const nn_host::MinMax& m, std::uint64_t seed,
+                                                    const std::string& label) {
   const nn_host::Parameters<float> p = nn_host::test_models::parameters(2, 16, seed);
   nn_host::Sequence s;
   s.episode_id = "hold";

@@ -54,9 +54,7 @@ struct DeviceRig {
   }
 
   // One request, answered at once: the reply's message (without its sequence number).
-  std::vector<std::uint8_t> request(std::span<const std::uint8_t> message) {
-    return request_as(++sequence, message);
-  }
+  std::vector<std::uint8_t> request(std::span<const std::uint8_t> message) { return request_as(++sequence, message); }
   std::vector<std::uint8_t> request_as(std::uint8_t seq, std::span<const std::uint8_t> message) {
     std::vector<std::uint8_t> packet(message.size() + 1);
     packet[0] = seq;
@@ -90,8 +88,7 @@ struct DeviceRig {
   // The whole upload in chunks; the first error the device answers, or nothing.
   std::optional<wire::DeviceError> flash(std::span<const std::uint8_t> blob, std::size_t chunk = 1024) {
     const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
-    if (auto e = wire::decode_error(ask([&](auto out) { return wire::encode(begin, out); })))
-      return e;
+    if (auto e = wire::decode_error(ask([&](auto out) { return wire::encode(begin, out); }))) return e;
     for (std::size_t at = 0; at < blob.size(); at += chunk) {
       const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};
       if (auto e = wire::decode_error(ask([&](auto out) { return wire::encode(c, out); }))) return e;

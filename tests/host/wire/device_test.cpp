@@ -70,8 +70,9 @@ TEST_F(Device, DamageInTransitIsCaughtByTheTransferCrc) {
   std::vector<std::uint8_t> damaged = next;
   damaged[100] ^= 1;
   for (std::size_t at = 0; at < damaged.size(); at += 1024) {
-    const wire::UploadChunk c{static_cast<std::uint32_t>(at),
-                              std::span<const std::uint8_t>(damaged).subspan(at, std::min<std::size_t>(1024, damaged.size() - at))};
+    const wire::UploadChunk c{
+        static_cast<std::uint32_t>(at),
+        std::span<const std::uint8_t>(damaged).subspan(at, std::min<std::size_t>(1024, damaged.size() - at))};
     ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(c, out); })));
   }
   const auto e = rig.commit();
@@ -120,7 +121,9 @@ TEST_F(Device, DuplicatedPacketsAreAnsweredOnceAndReorderedChunksRefused) {
   // Chunks swapped: the third arrives before the second.
   rig.ask([&](auto out) { return wire::encode(begin, out); });
   rig.ask([&](auto out) { return wire::encode(wire::UploadChunk{0, blob.first(1024)}, out); });
-  e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(wire::UploadChunk{2048, blob.subspan(2048, 100)}, out); }));
+  e = wire::decode_error(rig.ask([&](auto out) {
+    return wire::encode(wire::UploadChunk{2048, blob.subspan(2048, 100)}, out);
+  }));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->code, wire::ErrorCode::chunk_out_of_order);
   EXPECT_NE(text(*e).find("offset 2048 arrived, 1024 was expected"), std::string::npos) << text(*e);
@@ -128,9 +131,9 @@ TEST_F(Device, DuplicatedPacketsAreAnsweredOnceAndReorderedChunksRefused) {
 }
 
 TEST_F(Device, AWrongShapeModelIsRefused) {
-  for (const auto& [blob, what] : {std::pair{int8_model(3, 8, 16), "three layers"},
-                                   std::pair{int8_model(1, 132, 17), "132 units"},
-                                   std::pair{float_model(1, 8, 18), "a float blob"}}) {
+  for (const auto& [blob, what] :
+       {std::pair{int8_model(3, 8, 16), "three layers"}, std::pair{int8_model(1, 132, 17), "132 units"},
+        std::pair{float_model(1, 8, 18), "a float blob"}}) {
     const auto e = rig.flash(blob);
     ASSERT_TRUE(e) << what;
     EXPECT_EQ(e->code, wire::ErrorCode::wrong_shape) << what << ": " << text(*e);

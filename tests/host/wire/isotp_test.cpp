@@ -31,7 +31,8 @@ std::vector<std::vector<std::uint8_t>> run(Pair& p, Tamper tamper) {
     tamper(a_to_b);
     bool moved = !a_to_b.empty();
     for (const CanFrame& f : a_to_b) {
-      if (p.b.on_frame(f, p.now) == IsoTpEvent::packet_ready) got.emplace_back(p.b.packet().begin(), p.b.packet().end());
+      if (p.b.on_frame(f, p.now) == IsoTpEvent::packet_ready)
+        got.emplace_back(p.b.packet().begin(), p.b.packet().end());
     }
     while (const auto f = p.b.next_frame(p.now)) {
       p.b.frame_sent(p.now);

@@ -28,7 +28,8 @@ inline std::vector<nn_host::Sequence> device_walks(std::uint32_t seed) {
   nn_host::Sequence s;
   s.episode_id = "walk";
   for (std::size_t k = 0; k < 40; ++k) {
-    for (std::size_t i = 0; i < nn::kInputs; ++i) s.inputs.push_back(m.input_min[i] + u(rng) * (m.input_max[i] - m.input_min[i]));
+    for (std::size_t i = 0; i < nn::kInputs; ++i)
+      s.inputs.push_back(m.input_min[i] + u(rng) * (m.input_max[i] - m.input_min[i]));
     s.targets.insert(s.targets.end(), nn::kOutputs, 0.0f);
   }
   return {s};
@@ -39,8 +40,7 @@ inline std::vector<std::uint8_t> int8_model(std::size_t layers, std::size_t unit
   const std::vector<nn_host::Sequence> walks = device_walks(static_cast<std::uint32_t>(seed));
   const nn_host::Calibration c = nn_host::calibrate(p, nn_host::normalise(walks, device_ranges()));
   return nn_host::export_int8_blob(p, device_ranges(), {seed, seed, 1, 0.01f, "device-test"},
-                                   nn_host::choose_formats(c), c,
-                                   nn_host::test_models::first_inputs(walks.front(), 4));
+                                   nn_host::choose_formats(c), c, nn_host::test_models::first_inputs(walks.front(), 4));
 }
 
 inline std::vector<std::uint8_t> float_model(std::size_t layers, std::size_t units, std::uint64_t seed) {
@@ -54,8 +54,9 @@ inline std::vector<std::uint8_t> float_model(std::size_t layers, std::size_t uni
 // well-formed, but it no longer computes what it claims.
 inline std::vector<std::uint8_t> with_wrong_self_test(std::vector<std::uint8_t> blob, std::size_t layers,
                                                       std::size_t units) {
-  const nn::blob::Layout at = nn::blob::layout(
-      nn::ModelDims{static_cast<std::uint32_t>(layers), static_cast<std::uint32_t>(units)}, nn::blob::Scheme::int8_rows, 4);
+  const nn::blob::Layout at =
+      nn::blob::layout(nn::ModelDims{static_cast<std::uint32_t>(layers), static_cast<std::uint32_t>(units)},
+                       nn::blob::Scheme::int8_rows, 4);
   float first;
   std::memcpy(&first, blob.data() + at.test_outputs, sizeof first);
   first += 1.0f;

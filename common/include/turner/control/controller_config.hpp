@@ -18,8 +18,8 @@ struct Gains {
 };
 
 struct JointLimits {
-  PerJoint<float> torque;           // |τ| the motor may be commanded [N·m]
-  PerJoint<float> velocity_rad_s;   // |θ̇| beyond which a fault is reported
+  PerJoint<float> torque;          // |τ| the motor may be commanded [N·m]
+  PerJoint<float> velocity_rad_s;  // |θ̇| beyond which a fault is reported
   PerJoint<float> angle_min_rad;
   PerJoint<float> angle_max_rad;
   // An arm pressed against a joint's stop reads at it or a count past it (the stop gives a

@@ -14,8 +14,7 @@ namespace turner::control {
 class FirstOrderLag {
  public:
   FirstOrderLag() = default;
-  FirstOrderLag(float cutoff_rad_s, float period_s)
-      : a_(math::exp(-cutoff_rad_s * period_s)), b_(1.0f - a_) {}
+  FirstOrderLag(float cutoff_rad_s, float period_s) : a_(math::exp(-cutoff_rad_s * period_s)), b_(1.0f - a_) {}
 
   float update(float u) {
     y_ = a_ * y_ + b_ * u;

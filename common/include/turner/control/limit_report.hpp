@@ -19,7 +19,7 @@ struct LimitReport {
 
 // Clips each torque to ±limit, replaces non-finite torques by zero, and reports both; also
 // reports velocity and angle faults of the response the torque was computed from.
-PerJoint<float> limit_torque(const PerJoint<float>& torque, const PerJoint<float>& theta,
-                             const PerJoint<float>& omega, const JointLimits& limits, LimitReport& report);
+PerJoint<float> limit_torque(const PerJoint<float>& torque, const PerJoint<float>& theta, const PerJoint<float>& omega,
+                             const JointLimits& limits, LimitReport& report);
 
 }  // namespace turner::control

@@ -38,22 +38,22 @@ enum class Field : std::uint8_t {
 };
 
 enum class Problem : std::uint8_t {
-  truncated,         // fewer bytes than the field needs
-  misaligned,        // not at a 4-byte boundary in memory
-  wrong_value,       // found ≠ expected
-  unsupported,       // a value this build does not know
-  beyond_capacity,   // found > expected (the capacity)
-  not_multiple,      // found is not a multiple of expected
+  truncated,        // fewer bytes than the field needs
+  misaligned,       // not at a 4-byte boundary in memory
+  wrong_value,      // found ≠ expected
+  unsupported,      // a value this build does not know
+  beyond_capacity,  // found > expected (the capacity)
+  not_multiple,     // found is not a multiple of expected
   not_finite,
-  empty_range,       // min ≥ max
-  out_of_range,      // found outside [expected_min, expected]
+  empty_range,   // min ≥ max
+  out_of_range,  // found outside [expected_min, expected]
 };
 
 struct Error {
   Field field;
   Problem problem;
-  std::uint32_t layer = 0;     // 1-based for per-layer fields, 0 otherwise
-  std::uint32_t index = 0;     // element within the field
+  std::uint32_t layer = 0;  // 1-based for per-layer fields, 0 otherwise
+  std::uint32_t index = 0;  // element within the field
   std::int64_t found = 0;
   std::int64_t expected = 0;  // or the upper bound
   std::int64_t lower = 0;     // lower bound for out_of_range

@@ -30,8 +30,8 @@ concept LstmEngine = requires(E engine, const E& view, std::span<const float, kI
 
 // Why an engine cannot take a model.
 enum class BindError : std::uint8_t {
-  wrong_scheme,       // a float32 blob given to the fixed-point engine or the reverse
-  beyond_capacity,    // more layers or units than this engine's storage holds
+  wrong_scheme,     // a float32 blob given to the fixed-point engine or the reverse
+  beyond_capacity,  // more layers or units than this engine's storage holds
 };
 
 const char* describe(BindError e);

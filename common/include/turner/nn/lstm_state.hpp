@@ -24,7 +24,9 @@ struct StateLayout {
   T* top = nullptr;
 
   // Layer l's new h goes to the next layer's x, or to top.
-  [[nodiscard]] T* new_h(std::size_t layer, std::size_t layers) const { return layer + 1 < layers ? xh[layer + 1] : top; }
+  [[nodiscard]] T* new_h(std::size_t layer, std::size_t layers) const {
+    return layer + 1 < layers ? xh[layer + 1] : top;
+  }
 
   static StateLayout carve(std::span<T> storage, const ModelDims& d) {
     StateLayout s;

@@ -50,29 +50,29 @@ struct Normalisation {
 };
 
 struct LayerView {
-  PackedArray<float> bias;        // float32: 4H
-  PackedArray<float> weights;     // float32: 4H × cols, rows unit by unit
-  std::uint32_t cell_frac_bits = 0;         // int8: F of the Q(15−F).F cell state
-  PackedArray<std::int32_t> bias_q12;       // int8
-  PackedArray<std::int32_t> multiplier_x;   // int8: the W_x part of each row
+  PackedArray<float> bias;                 // float32: 4H
+  PackedArray<float> weights;              // float32: 4H × cols, rows unit by unit
+  std::uint32_t cell_frac_bits = 0;        // int8: F of the Q(15−F).F cell state
+  PackedArray<std::int32_t> bias_q12;      // int8
+  PackedArray<std::int32_t> multiplier_x;  // int8: the W_x part of each row
   PackedArray<std::uint8_t> shift_x;
-  PackedArray<std::int32_t> multiplier_h;   // int8: the W_h part
+  PackedArray<std::int32_t> multiplier_h;  // int8: the W_h part
   PackedArray<std::uint8_t> shift_h;
-  const std::int8_t* weights_q = nullptr;   // int8, per unit W_x then W_h rows, interleaved
+  const std::int8_t* weights_q = nullptr;  // int8, per unit W_x then W_h rows, interleaved
 };
 
 struct OutputView {
-  PackedArray<float> bias;                  // 42
-  PackedArray<float> weights;               // float32: 42 × H
-  PackedArray<float> scale;                 // int8: accumulator → normalised output
-  const std::int8_t* weights_q = nullptr;   // int8: 42 rows of H, interleaved
+  PackedArray<float> bias;                 // 42
+  PackedArray<float> weights;              // float32: 42 × H
+  PackedArray<float> scale;                // int8: accumulator → normalised output
+  const std::int8_t* weights_q = nullptr;  // int8: 42 rows of H, interleaved
 };
 
 struct TestVector {
   std::uint32_t steps = 0;
-  float tolerance = 0.0f;       // max |error| in normalised output units
-  PackedArray<float> inputs;    // steps × 24, physical units
-  PackedArray<float> outputs;   // steps × 42, physical units
+  float tolerance = 0.0f;      // max |error| in normalised output units
+  PackedArray<float> inputs;   // steps × 24, physical units
+  PackedArray<float> outputs;  // steps × 42, physical units
 };
 
 struct ModelView {

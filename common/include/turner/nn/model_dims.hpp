@@ -32,9 +32,7 @@ struct ModelDims {
   std::uint32_t layers = 0;
   std::uint32_t units = 0;
 
-  [[nodiscard]] constexpr std::size_t layer_inputs(std::size_t layer) const {
-    return layer == 0 ? kInputs : units;
-  }
+  [[nodiscard]] constexpr std::size_t layer_inputs(std::size_t layer) const { return layer == 0 ? kInputs : units; }
   // Columns of layer l's gate matrix: [x | h_{t−1}].
   [[nodiscard]] constexpr std::size_t layer_columns(std::size_t layer) const { return layer_inputs(layer) + units; }
   [[nodiscard]] constexpr std::size_t gate_rows() const { return kGates * units; }

@@ -18,7 +18,7 @@ inline constexpr std::array<std::size_t, kLearnedJointCount> kLearnedJoints = {1
 static_assert(3 * kLearnedJointCount == kResponseValues);
 
 struct TaskCommand {
-  float x_m = 0.0f;                // object position on the plate
+  float x_m = 0.0f;  // object position on the plate
   float y_m = 0.0f;
   float completion_time_s = 0.0f;  // T
 };

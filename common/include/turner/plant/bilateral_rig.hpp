@@ -51,7 +51,8 @@ class BilateralRig {
   // One control period with the hand pulling toward target: sense, control, then the plants
   // advance under the held motor torques.
   const control::BilateralStep& step(const PerJoint<float>& target) {
-    const control::BilateralStep& s = controller_.tick(leader_.encoder(kEncoderCounts), follower_.encoder(kEncoderCounts));
+    const control::BilateralStep& s =
+        controller_.tick(leader_.encoder(kEncoderCounts), follower_.encoder(kEncoderCounts));
     const float period = controller_.config().period_s;
     leader_.advance(s.leader.tau_motor, period, kSubsteps, [&](const PerJoint<float>& th, const PerJoint<float>& om) {
       PerJoint<float> load{};
@@ -61,19 +62,20 @@ class BilateralRig {
       }
       return load;
     });
-    follower_.advance(s.follower.tau_motor, period, kSubsteps, [&](const PerJoint<float>& th, const PerJoint<float>& om) {
-      PerJoint<float> load{};
-      wall_torque_ = wall_.reaction(th[wall_.joint], om[wall_.joint]);
-      load[wall_.joint] = wall_torque_;
-      return load;
-    });
+    follower_.advance(s.follower.tau_motor, period, kSubsteps,
+                      [&](const PerJoint<float>& th, const PerJoint<float>& om) {
+                        PerJoint<float> load{};
+                        wall_torque_ = wall_.reaction(th[wall_.joint], om[wall_.joint]);
+                        load[wall_.joint] = wall_torque_;
+                        return load;
+                      });
     return s;
   }
 
   [[nodiscard]] const DecoupledArmPlant& leader() const { return leader_; }
   [[nodiscard]] const DecoupledArmPlant& follower() const { return follower_; }
   [[nodiscard]] const PerJoint<float>& hand_torque() const { return hand_torque_; }  // at the last sub-step
-  [[nodiscard]] float wall_torque() const { return wall_torque_; }                  // at the last sub-step
+  [[nodiscard]] float wall_torque() const { return wall_torque_; }                   // at the last sub-step
 
  private:
   control::BilateralController& controller_;

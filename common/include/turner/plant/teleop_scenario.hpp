@@ -9,10 +9,10 @@
 namespace turner::plant {
 
 struct TeleopScenario {
-  float wall_rad = 0.25f;          // where the follower's θ1 meets the wall
-  float wall_stiffness = 40.0f;    // [N·m/rad]
-  float hand_stiffness = 5.0f;     // the operator's arm impedance [N·m/rad]
-  float hand_target_rad = 0.5f;    // where the hand tries to take θ1
+  float wall_rad = 0.25f;        // where the follower's θ1 meets the wall
+  float wall_stiffness = 40.0f;  // [N·m/rad]
+  float hand_stiffness = 5.0f;   // the operator's arm impedance [N·m/rad]
+  float hand_target_rad = 0.5f;  // where the hand tries to take θ1
   float approach_s = 1.0f;
 
   static constexpr PerJoint<float> kStart = {0.0f, 0.3f, 0.0f, -1.2f, 0.0f, 0.4f, 0.0f, 0.3f};

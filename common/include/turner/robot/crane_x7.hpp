@@ -7,7 +7,7 @@
 
 namespace turner::crane_x7 {
 
-inline constexpr float kControlPeriod_s = 0.002f;  // 500 Hz, Sec. IV-A
+inline constexpr float kControlPeriod_s = 0.002f;    // 500 Hz, Sec. IV-A
 inline constexpr float kInferencePeriod_s = 0.020f;  // Sec. IV-C
 
 // Table I: the same gains on leader and follower.
@@ -43,9 +43,9 @@ inline constexpr PerJoint<float> kStallTorque = {4.1f, 10.6f, 4.1f, 4.1f, 4.1f, 
 // limit beyond which the controller reports a fault.
 inline constexpr float kXm540NoLoad_rad_s = 30.0f * 2.0f * 3.14159265f / 60.0f;
 inline constexpr float kXm430NoLoad_rad_s = 46.0f * 2.0f * 3.14159265f / 60.0f;
-inline constexpr PerJoint<float> kVelocityLimit_rad_s = {
-    kXm430NoLoad_rad_s, kXm540NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s,
-    kXm430NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s};
+inline constexpr PerJoint<float> kVelocityLimit_rad_s = {kXm430NoLoad_rad_s, kXm540NoLoad_rad_s, kXm430NoLoad_rad_s,
+                                                         kXm430NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s,
+                                                         kXm430NoLoad_rad_s, kXm430NoLoad_rad_s};
 
 // Joint ranges of the URDF [rad]: ±157°, ±90°, ±157°, −159°…0°, ±157°, ±90°, ±167°, gripper −5°…90°.
 inline constexpr float kDeg = 3.14159265f / 180.0f;

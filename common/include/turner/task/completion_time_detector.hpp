@@ -57,8 +57,7 @@ struct CompletionTimeParameters {
 class CompletionTimeDetector {
  public:
   explicit CompletionTimeDetector(const CompletionTimeParameters& parameters = {})
-      : parameters_(parameters),
-        reaction_(parameters.inertia_kgm2, parameters.cutoff_rad_s, parameters.period_s) {}
+      : parameters_(parameters), reaction_(parameters.inertia_kgm2, parameters.cutoff_rad_s, parameters.period_s) {}
 
   // One control period's sample: θ1, θ2's pseudo-differentiated velocity and its τ_res, every
   // period from the start of the trial. Returns t_f once, at the sample that crosses the

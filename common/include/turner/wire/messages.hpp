@@ -58,23 +58,23 @@ struct Hello {
 struct HelloReply {
   std::uint8_t version = 0;
   DeviceKind kind = DeviceKind::sil;
-  std::uint16_t max_chunk = 0;        // the largest upload chunk this transport takes
-  std::uint32_t slot_capacity = 0;    // the largest blob a slot holds [bytes]
-  std::uint16_t max_layers = 0;       // the engine's capacity
+  std::uint16_t max_chunk = 0;      // the largest upload chunk this transport takes
+  std::uint32_t slot_capacity = 0;  // the largest blob a slot holds [bytes]
+  std::uint16_t max_layers = 0;     // the engine's capacity
   std::uint16_t max_units = 0;
 };
 
 // The model a slot holds, as the device identifies it: the blob's own CRC-32 is its identity.
 struct ModelIdentity {
   bool present = false;
-  bool confirmed = false;       // passed its self-test on this device
+  bool confirmed = false;  // passed its self-test on this device
   std::uint8_t slot = 0;
-  std::uint32_t generation = 0; // increases with every commit
+  std::uint32_t generation = 0;  // increases with every commit
   std::uint32_t crc = 0;
   std::uint32_t bytes = 0;
   std::uint16_t layers = 0;
   std::uint16_t units = 0;
-  float self_test_error = 0.0f; // max error of its last self-test, normalised units
+  float self_test_error = 0.0f;  // max error of its last self-test, normalised units
 };
 
 struct TaskCommand {
@@ -90,8 +90,8 @@ struct Status {
   bool task_set = false;
   TaskCommand task;
   std::uint32_t ticks = 0;
-  std::uint32_t overruns = 0;        // ticks that missed their deadline
-  std::uint32_t worst_tick_us = 0;   // longest tick so far
+  std::uint32_t overruns = 0;       // ticks that missed their deadline
+  std::uint32_t worst_tick_us = 0;  // longest tick so far
   std::uint16_t decimation = 0;
   std::uint32_t telemetry_sent = 0;
   std::uint32_t telemetry_dropped = 0;  // samples the link could not take

@@ -16,14 +16,14 @@ enum class Mode : std::uint8_t { idle = 0, teleop = 1, autonomous = 2, safe = 3 
 
 enum class SafeReason : std::uint8_t {
   none = 0,
-  commanded = 1,        // the host asked for it
-  link_lost = 2,        // no packet from the host within the timeout in autonomous
-  model_output = 3,     // a non-finite or out-of-range model output
-  joint_limit = 4,      // a joint beyond its velocity or angle limit, or a non-finite value
-  torque_limit = 5,     // a torque held at its limit for too long
-  overruns = 6,         // control ticks repeatedly missed their deadline
-  joints_silent = 7,    // the joint bus stopped answering
-  servo_fault = 8,      // a servo reported a hardware or instruction error (Status::joint_fault)
+  commanded = 1,      // the host asked for it
+  link_lost = 2,      // no packet from the host within the timeout in autonomous
+  model_output = 3,   // a non-finite or out-of-range model output
+  joint_limit = 4,    // a joint beyond its velocity or angle limit, or a non-finite value
+  torque_limit = 5,   // a torque held at its limit for too long
+  overruns = 6,       // control ticks repeatedly missed their deadline
+  joints_silent = 7,  // the joint bus stopped answering
+  servo_fault = 8,    // a servo reported a hardware or instruction error (Status::joint_fault)
 };
 
 const char* mode_name(Mode m);

@@ -153,7 +153,7 @@ class Application {
     laws_.update(hal::Arm::follower, follower, applied_follower_);
 
     PerJoint<float> tau_leader = mode_ == wire::Mode::safe ? laws_.safe_torque(hal::Arm::leader)
-                                                             : laws_.hold_torque(hal::Arm::leader, leader_hold_);
+                                                           : laws_.hold_torque(hal::Arm::leader, leader_hold_);
     PerJoint<float> tau_follower = laws_.safe_torque(hal::Arm::follower);
     control::LimitReport leader_limits{}, follower_limits{};
     switch (mode_) {
@@ -181,8 +181,7 @@ class Application {
         follower_limits = f.limits;
         break;
       }
-      case wire::Mode::safe:
-        break;
+      case wire::Mode::safe: break;
     }
     bus_.write_torques(hal::Arm::leader, tau_leader);
     bus_.write_torques(hal::Arm::follower, tau_follower);
@@ -193,7 +192,8 @@ class Application {
       enter_safe(wire::SafeReason::joint_limit);
       return;
     }
-    saturated_ticks_ = (leader_limits.torque_saturated | follower_limits.torque_saturated) != 0 ? saturated_ticks_ + 1 : 0;
+    saturated_ticks_ =
+        (leader_limits.torque_saturated | follower_limits.torque_saturated) != 0 ? saturated_ticks_ + 1 : 0;
     if (saturated_ticks_ >= kSaturatedTicksToSafe) enter_safe(wire::SafeReason::torque_limit);
   }
 
@@ -220,15 +220,12 @@ class Application {
         hold_ = control::ArmResponse{theta_follower_, {}, {}};
         leader_hold_ = theta_leader_;
         break;
-      case wire::Mode::teleop:
-        controller_.reset(theta_leader_, theta_follower_);
-        break;
+      case wire::Mode::teleop: controller_.reset(theta_leader_, theta_follower_); break;
       case wire::Mode::autonomous:
         policy_.start(controller_.step().follower.response,
                       nn::TaskCommand{task_.x_m, task_.y_m, task_.completion_time_s});
         break;
-      case wire::Mode::safe:
-        break;
+      case wire::Mode::safe: break;
     }
     if (m != wire::Mode::safe) {
       safe_reason_ = wire::SafeReason::none;
@@ -253,7 +250,8 @@ class Application {
   [[nodiscard]] wire::JointFault joint_fault() const {
     if constexpr (hal::ReportsJointFaults<Bus>) {
       const wire::JointFault& now = bus_.fault();
-      const bool same = now.kind == safe_fault_.kind && now.arm == safe_fault_.arm && now.servo_id == safe_fault_.servo_id;
+      const bool same =
+          now.kind == safe_fault_.kind && now.arm == safe_fault_.arm && now.servo_id == safe_fault_.servo_id;
       if (mode_ != wire::Mode::safe || same) return now;
     }
     return safe_fault_;
@@ -340,9 +338,7 @@ class Application {
         n = message.size() == 1 ? wire::encode(status(), out) : 0;
         if (message.size() != 1) error = malformed();
         break;
-      case wire::MessageType::heartbeat:
-        n = wire::encode_bare(wire::MessageType::ack, out);
-        break;
+      case wire::MessageType::heartbeat: n = wire::encode_bare(wire::MessageType::ack, out); break;
       case wire::MessageType::set_mode: {
         const auto m = wire::decode_set_mode(message);
         error = m ? request_mode(*m) : malformed();

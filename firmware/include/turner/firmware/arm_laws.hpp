@@ -69,7 +69,7 @@ class ArmLaws {
     PerJoint<float> tau{};
     for (std::size_t i = 0; i < kJointCount; ++i) {
       const float pd = config_.gains.kp[i] * (pose[i] - r.theta[i]) - config_.gains.kd[i] * r.omega[i];  // eq. (5)
-      tau[i] = m.inertia[i] * pd + disturbance[i];  // eq. (17)
+      tau[i] = m.inertia[i] * pd + disturbance[i];                                                       // eq. (17)
     }
     return limited(tau);
   }

@@ -87,10 +87,12 @@ class ModelStore {
     }
     view = *parsed;
     const bool fits = view.dims.layers <= capacity_.layers && view.dims.units <= capacity_.units;
-    if (!fits || engine_.bind(view)) return wire::DeviceError{wire::ErrorCode::wrong_shape, view.dims.layers, view.dims.units};
+    if (!fits || engine_.bind(view))
+      return wire::DeviceError{wire::ErrorCode::wrong_shape, view.dims.layers, view.dims.units};
     const nn::SelfTestResult t = nn::run_self_test(engine_, view);
     error = t.max_error;
-    if (!t.passed) return wire::DeviceError{wire::ErrorCode::self_test_failed, bits(t.max_error), bits(view.test.tolerance)};
+    if (!t.passed)
+      return wire::DeviceError{wire::ErrorCode::self_test_failed, bits(t.max_error), bits(view.test.tolerance)};
     return std::nullopt;
   }
 

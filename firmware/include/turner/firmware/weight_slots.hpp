@@ -114,7 +114,8 @@ class WeightSlots {
     if (!open_) return wire::DeviceError{wire::ErrorCode::no_upload};
     if (offset != received_) return wire::DeviceError{wire::ErrorCode::chunk_out_of_order, offset, received_};
     const std::uint64_t end = static_cast<std::uint64_t>(offset) + bytes.size();
-    if (end > size_) return wire::DeviceError{wire::ErrorCode::chunk_beyond_end, static_cast<std::uint32_t>(end), size_};
+    if (end > size_)
+      return wire::DeviceError{wire::ErrorCode::chunk_beyond_end, static_cast<std::uint32_t>(end), size_};
     const std::size_t sector_bytes = storage_.sector_bytes();
     const std::size_t sectors = slot_bytes_ / sector_bytes;
     const std::size_t base = target_ * slot_bytes_;
@@ -133,7 +134,8 @@ class WeightSlots {
   [[nodiscard]] std::optional<wire::DeviceError> complete() const {
     if (!open_) return wire::DeviceError{wire::ErrorCode::no_upload};
     if (received_ != size_) return wire::DeviceError{wire::ErrorCode::upload_incomplete, received_, size_};
-    if (running_crc_.value() != crc_) return wire::DeviceError{wire::ErrorCode::transfer_crc, running_crc_.value(), crc_};
+    if (running_crc_.value() != crc_)
+      return wire::DeviceError{wire::ErrorCode::transfer_crc, running_crc_.value(), crc_};
     return std::nullopt;
   }
   [[nodiscard]] std::span<const std::uint8_t> uploaded() const { return image(target_, size_); }
@@ -162,9 +164,7 @@ class WeightSlots {
   static constexpr std::size_t kConfirmOffset = 16;
   static constexpr std::size_t kRejectOffset = 20;
 
-  [[nodiscard]] std::size_t trailer_offset(std::size_t slot) const {
-    return (slot + 1) * slot_bytes_ - kTrailerBytes;
-  }
+  [[nodiscard]] std::size_t trailer_offset(std::size_t slot) const { return (slot + 1) * slot_bytes_ - kTrailerBytes; }
 
   static wire::DeviceError storage_error(std::size_t offset) {
     return wire::DeviceError{wire::ErrorCode::storage_failed, static_cast<std::uint32_t>(offset)};

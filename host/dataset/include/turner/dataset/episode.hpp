@@ -18,25 +18,25 @@ namespace turner::dataset {
 enum class EpisodeSource : std::uint8_t { demonstration, autonomous };
 
 struct EpisodeCommand {
-  double x_m = 0.0;           // object position on the plate, from the start image
+  double x_m = 0.0;  // object position on the plate, from the start image
   double y_m = 0.0;
   double completion_time_s = 0.0;  // T: the commanded task completion time
 };
 
 struct Episode {
-  std::string id;               // unique within a dataset, e.g. "demo-lower_left-T4-30g-1"
+  std::string id;  // unique within a dataset, e.g. "demo-lower_left-T4-30g-1"
   EpisodeSource source = EpisodeSource::demonstration;
-  std::string object;           // "pancake", "fried_egg", "hamburger_steak"
+  std::string object;  // "pancake", "fried_egg", "hamburger_steak"
   double mass_kg = 0.0;
   std::uint64_t seed = 0;
-  double rate_hz = 500.0;       // samples per second of the traces
+  double rate_hz = 500.0;  // samples per second of the traces
   EpisodeCommand command;
-  bool success = false;                    // judged from the end image (Sec. V-B)
-  double measured_completion_time_s = -1;  // t_f from the θ2 reaction torque (Sec. V-A); < 0 if not found
+  bool success = false;                        // judged from the end image (Sec. V-B)
+  double measured_completion_time_s = -1;      // t_f from the θ2 reaction torque (Sec. V-A); < 0 if not found
   std::vector<control::ArmResponse> leader;    // one entry per sample
   std::vector<control::ArmResponse> follower;  // same length as leader
-  vision::Image start_image;  // the camera above the plate before the trial
-  vision::Image end_image;    // the camera above the tray after it
+  vision::Image start_image;                   // the camera above the plate before the trial
+  vision::Image end_image;                     // the camera above the tray after it
 
   // What only a simulation knows, kept to check the measurements against.
   struct Truth {

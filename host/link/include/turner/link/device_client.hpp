@@ -25,9 +25,9 @@ class DeviceRefused : public std::runtime_error {
 struct FlashReport {
   wire::ModelIdentity active;
   std::size_t payload_bytes = 0;
-  std::uint64_t wire_bytes_out = 0;   // host → device during the upload
-  std::uint64_t wire_bytes_in = 0;    // device → host (acknowledgements, and any telemetry)
-  std::uint64_t frames_out = 0;       // CAN only
+  std::uint64_t wire_bytes_out = 0;  // host → device during the upload
+  std::uint64_t wire_bytes_in = 0;   // device → host (acknowledgements, and any telemetry)
+  std::uint64_t frames_out = 0;      // CAN only
   double seconds = 0.0;
   int resends = 0;
 };
@@ -54,7 +54,8 @@ class DeviceClient {
   std::vector<std::uint8_t> request(std::span<const std::uint8_t> message, const char* what,
                                     std::chrono::milliseconds timeout = std::chrono::milliseconds(300), int tries = 5);
   template <typename Encode>
-  std::vector<std::uint8_t> ask(const char* what, Encode encode, std::chrono::milliseconds timeout = std::chrono::milliseconds(300));
+  std::vector<std::uint8_t> ask(const char* what, Encode encode,
+                                std::chrono::milliseconds timeout = std::chrono::milliseconds(300));
 
   HostTransport& transport_;
   std::uint8_t sequence_;

@@ -20,9 +20,9 @@ struct WireCounters {
   std::uint64_t packet_bytes_out = 0;  // packets handed to the link
   std::uint64_t wire_bytes_out = 0;    // what they took on the wire
   std::uint64_t wire_bytes_in = 0;
-  std::uint64_t frames_out = 0;        // CAN frames (0 on serial)
+  std::uint64_t frames_out = 0;  // CAN frames (0 on serial)
   std::uint64_t frames_in = 0;
-  std::uint64_t bad_frames_in = 0;     // dropped by CRC, stuffing or ISO-TP
+  std::uint64_t bad_frames_in = 0;  // dropped by CRC, stuffing or ISO-TP
 };
 
 class HostTransport {

@@ -21,6 +21,7 @@ struct AdamConfig {
   double epsilon = 1e-8;
 };
 
-void adam_step(const AdamConfig& config, AdamState& state, std::span<float> parameters, std::span<const float> gradient);
+void adam_step(const AdamConfig& config, AdamState& state, std::span<float> parameters,
+               std::span<const float> gradient);
 
 }  // namespace turner::nn_host

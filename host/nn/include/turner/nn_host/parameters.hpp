@@ -75,9 +75,13 @@ class Parameters {
   MatrixMap wy() { return {at(wy_), Eigen::Index(shape_.outputs), Eigen::Index(shape_.units)}; }
   VectorMap by() { return {at(by_), Eigen::Index(shape_.outputs)}; }
   [[nodiscard]] ConstMatrixMap wx(std::size_t l) const { return {at(layers_[l].wx), rows(), cols_x(l)}; }
-  [[nodiscard]] ConstMatrixMap wh(std::size_t l) const { return {at(layers_[l].wh), rows(), Eigen::Index(shape_.units)}; }
+  [[nodiscard]] ConstMatrixMap wh(std::size_t l) const {
+    return {at(layers_[l].wh), rows(), Eigen::Index(shape_.units)};
+  }
   [[nodiscard]] ConstVectorMap b(std::size_t l) const { return {at(layers_[l].b), rows()}; }
-  [[nodiscard]] ConstMatrixMap wy() const { return {at(wy_), Eigen::Index(shape_.outputs), Eigen::Index(shape_.units)}; }
+  [[nodiscard]] ConstMatrixMap wy() const {
+    return {at(wy_), Eigen::Index(shape_.outputs), Eigen::Index(shape_.units)};
+  }
   [[nodiscard]] ConstVectorMap by() const { return {at(by_), Eigen::Index(shape_.outputs)}; }
 
   // Named parameter groups, for gradient checks and reports.

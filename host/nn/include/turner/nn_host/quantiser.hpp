@@ -19,18 +19,18 @@
 #include <string>
 #include <vector>
 
+#include "turner/nn/model_blob.hpp"
 #include "turner/nn_host/batch.hpp"
 #include "turner/nn_host/blob_writer.hpp"
 #include "turner/nn_host/parameters.hpp"
 #include "turner/nn_host/training_data.hpp"
-#include "turner/nn/model_blob.hpp"
 
 namespace turner::nn_host {
 
 struct Calibration {
-  float max_abs_input = 0.0f;                 // normalised layer-0 inputs
-  std::vector<float> max_abs_cell;            // per layer
-  std::vector<Eigen::VectorXd> mean_columns;  // per layer: mean of [x | h_{t−1}] over all steps
+  float max_abs_input = 0.0f;                   // normalised layer-0 inputs
+  std::vector<float> max_abs_cell;              // per layer
+  std::vector<Eigen::VectorXd> mean_columns;    // per layer: mean of [x | h_{t−1}] over all steps
   std::vector<Eigen::MatrixXd> second_moments;  // per layer: E[v vᵀ], v = [x | h_{t−1}]
   Eigen::MatrixXd top_second_moment;            // E[h hᵀ] of the last layer's h_t (the output layer's input)
 };

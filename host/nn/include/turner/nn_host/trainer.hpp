@@ -40,7 +40,7 @@ struct TrainConfig {
   // variance of the targets. Validation always uses the full α.
   std::size_t feedback_warmup_epochs = 20;
   bool through_feedback = true;  // backpropagate along the fed-back predictions
-  double clip_norm = 1.0;      // global gradient norm limit; 0 turns clipping off
+  double clip_norm = 1.0;        // global gradient norm limit; 0 turns clipping off
   // Standard deviation (normalised units) of white noise added to the recorded follower
   // response in the training inputs, fresh every epoch; validation sees none. In closed loop
   // the model meets follower states a little off the demonstrations; with noisy inputs it

@@ -41,7 +41,7 @@ inline void tile(const S* w, Eigen::Index ldw, Eigen::Index k0, Eigen::Index k1,
   for (int r = 0; r < R; ++r) {
     for (int c = 0; c < C; ++c) acc[r][c] = ei::pset1<P>(S(0));
   }
-  auto step = [&](Eigen::Index k, P (&into)[R][C]) {
+  auto step = [&](Eigen::Index k, P(&into)[R][C]) {
     P a[R];
     for (int r = 0; r < R; ++r) a[r] = ei::ploadu<P>(w + k * ldw + i0 + r * n);
     for (int c = 0; c < C; ++c) {
@@ -156,13 +156,14 @@ void weight_product(const W& w, const X& x, Z&& z, bool accumulate) {
 // Eigen's product of w.transpose().
 template <typename W, typename WT, typename X, typename Z>
 void transposed_weight_product(const W& w, const WT& wt, const X& x, Z&& z, bool accumulate) {
-  weight_product_detail::tiled_product(wt.data(), wt.outerStride(), wt.rows(), wt.cols(), x, z, accumulate, [&](bool add) {
-    if (add) {
-      z.noalias() += w.transpose() * x;
-    } else {
-      z.noalias() = w.transpose() * x;
-    }
-  });
+  weight_product_detail::tiled_product(wt.data(), wt.outerStride(), wt.rows(), wt.cols(), x, z, accumulate,
+                                       [&](bool add) {
+                                         if (add) {
+                                           z.noalias() += w.transpose() * x;
+                                         } else {
+                                           z.noalias() = w.transpose() * x;
+                                         }
+                                       });
 }
 
 }  // namespace turner::nn_host

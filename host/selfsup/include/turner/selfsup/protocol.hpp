@@ -30,9 +30,9 @@ struct Protocol {
   std::vector<sil::GridPosition> positions;
   std::vector<double> times_s;
   std::vector<double> masses_kg;
-  int trials = 3;                // per pattern in an evaluation
-  int successes = 3;             // a collection tops each once-successful pattern up to this
-  int max_attempts = 9;          // ... trying at most this often, evaluation trials included
+  int trials = 3;        // per pattern in an evaluation
+  int successes = 3;     // a collection tops each once-successful pattern up to this
+  int max_attempts = 9;  // ... trying at most this often, evaluation trials included
   // Of each pattern's successes in order, how many go to training before the rest go to
   // validation: the paper split round 1 2 : 1 (200 : 100) and round 2 1 : 2 (180 : 360).
   std::vector<int> training_share = {2, 1};

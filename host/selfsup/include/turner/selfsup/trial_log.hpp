@@ -21,13 +21,13 @@ struct TrialRecord {
   std::string object;
   double mass_kg = 0.0;
   int attempt = 0;
-  bool success = false;            // the tray image's judgement
-  double completion_time_s = -1.0; // measured t_f; < 0 when none was found
-  bool on_tray = false;            // the simulation's truth, for checking the judge
-  std::string end_mode;            // the device's mode when the run ended
+  bool success = false;             // the tray image's judgement
+  double completion_time_s = -1.0;  // measured t_f; < 0 when none was found
+  bool on_tray = false;             // the simulation's truth, for checking the judge
+  std::string end_mode;             // the device's mode when the run ended
   std::string safe_reason;
-  std::string episode;             // file relative to the run folder, "" when not kept
-  std::string object_end;          // simulation only: tray, plate, turner, dropped
+  std::string episode;     // file relative to the run folder, "" when not kept
+  std::string object_end;  // simulation only: tray, plate, turner, dropped
 };
 
 struct StageResults {

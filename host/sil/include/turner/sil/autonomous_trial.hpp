@@ -43,8 +43,8 @@ struct AutonomousOutcome {
   wire::Mode final_mode = wire::Mode::idle;
   wire::SafeReason safe_reason = wire::SafeReason::none;
   std::uint32_t overruns = 0;
-  wire::JointFault joint_fault;     // from the device's status at the end of the run
-  std::uint32_t bus_cycle_us = 0;   // the joint bus's worst cycle (Dynamixel path)
+  wire::JointFault joint_fault;    // from the device's status at the end of the run
+  std::uint32_t bus_cycle_us = 0;  // the joint bus's worst cycle (Dynamixel path)
   // Where the object ended, from the simulation (for the report's failure analysis, never for
   // labels): "tray" (lying on it, the blade possibly still touching it), "plate" (never carried
   // off), "turner" (still on the blade), "dropped" (anywhere else),

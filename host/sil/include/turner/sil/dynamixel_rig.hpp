@@ -16,9 +16,9 @@
 
 #include "turner/control/arm_response.hpp"
 #include "turner/hal/dynamixel/dynamixel_joint_bus.hpp"
+#include "turner/hal/dynamixel/emulated_servos.hpp"
 #include "turner/hal/sil/pty_link.hpp"
 #include "turner/hal/sil/serial_port_link.hpp"
-#include "turner/hal/dynamixel/emulated_servos.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 
 namespace turner::sil {
@@ -44,7 +44,9 @@ class DynamixelRig {
   void connect();
 
   [[nodiscard]] Bus& bus() { return bus_; }
-  [[nodiscard]] hal::dynamixel::EmulatedServos& servos(hal::Arm arm) { return arm == hal::Arm::leader ? leader_servos_ : follower_servos_; }
+  [[nodiscard]] hal::dynamixel::EmulatedServos& servos(hal::Arm arm) {
+    return arm == hal::Arm::leader ? leader_servos_ : follower_servos_;
+  }
 
   void begin_period();
   template <typename Hand>

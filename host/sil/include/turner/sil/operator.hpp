@@ -56,7 +56,8 @@ JointTrajectory leading_motion(const TaskPlan& plan, const JointTrajectory& foll
 //   τ_hand = 2J·θ̈/K_f + Σ_arms (ID(θ, θ̇, θ̈) − J·θ̈ − m(θ, θ̇)).
 class OperatorModel {
  public:
-  OperatorModel(const JointTrajectory& motion, const BladeKinematics& kinematics, const control::ControllerConfig& config);
+  OperatorModel(const JointTrajectory& motion, const BladeKinematics& kinematics,
+                const control::ControllerConfig& config);
   struct Expectation {
     PerJoint<double> feel;         // effective inertia of each joint [kg·m²]
     PerJoint<double> feedforward;  // [N·m]

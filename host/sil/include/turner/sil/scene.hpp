@@ -36,9 +36,9 @@ struct Tray {
 // "left" is +y as the camera above the plate sees it.
 enum class GridPosition : int { lower_left, upper_left, lower_right, upper_right, center, left, lower, right, upper };
 inline constexpr std::array<GridPosition, 9> kAllPositions = {
-    GridPosition::lower_left, GridPosition::upper_left, GridPosition::lower_right, GridPosition::upper_right,
-    GridPosition::center,     GridPosition::left,       GridPosition::lower,       GridPosition::right,
-    GridPosition::upper};
+    GridPosition::lower_left,  GridPosition::upper_left, GridPosition::lower_right,
+    GridPosition::upper_right, GridPosition::center,     GridPosition::left,
+    GridPosition::lower,       GridPosition::right,      GridPosition::upper};
 // The four positions of the human demonstrations (Sec. V-A).
 inline constexpr std::array<GridPosition, 4> kDemonstratedPositions = {
     GridPosition::lower_left, GridPosition::upper_left, GridPosition::lower_right, GridPosition::upper_right};
@@ -67,9 +67,9 @@ enum class ObjectKind : int { pancake, fried_egg, hamburger_steak };
 struct ObjectSpec {
   ObjectKind kind;
   double mass_kg;
-  double radius_m;      // footprint radius (the egg's white is irregular around it)
+  double radius_m;  // footprint radius (the egg's white is irregular around it)
   double thickness_m;
-  double friction;      // sliding friction against the plate and the turner
+  double friction;  // sliding friction against the plate and the turner
 };
 
 // pancake (any mass; the paper's are 30 g and 90 g, Ø 9 cm), fried egg (42 g: flat,

@@ -33,7 +33,8 @@ class SilJointBus {
     follower_.advance();
     const int steps = static_cast<int>(period_s / World::kTimestep_s + 0.5);
     for (int s = 0; s < steps; ++s) {
-      const PerJoint<double> h = hand(world_.time(), world_.angles(ArmSide::leader), world_.velocities(ArmSide::leader));
+      const PerJoint<double> h =
+          hand(world_.time(), world_.angles(ArmSide::leader), world_.velocities(ArmSide::leader));
       world_.step(leader_.applied(), follower_.applied(), h);
     }
   }

@@ -21,9 +21,9 @@ struct SurveyTrial {
   int trial;
   bool success_vision;
   bool success_truth;
-  double completion_time_s;      // measured t_f, < 0 if not found
-  double tray_contact_s;         // ground truth, < 0 if none
-  double position_error_m;       // start image vs true position
+  double completion_time_s;  // measured t_f, < 0 if not found
+  double tray_contact_s;     // ground truth, < 0 if none
+  double position_error_m;   // start image vs true position
   std::optional<double> replayed_from_T_s;
   std::string object_end;  // where the object ended, from the simulation (object_end.hpp)
 };

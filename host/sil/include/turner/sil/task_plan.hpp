@@ -18,8 +18,8 @@ struct BladeWaypoint {
 
 // How the operator carries out the plan: the paper's humans vary in timing and placement.
 struct OperatorStyle {
-  double put_time_s;             // when the object is meant to touch the tray (T plus the human's error)
-  double placement_dx_m = 0.0;   // where the blade meets the object, relative to the plan
+  double put_time_s;            // when the object is meant to touch the tray (T plus the human's error)
+  double placement_dx_m = 0.0;  // where the blade meets the object, relative to the plan
   double placement_dy_m = 0.0;
   double lift_height_m = 0.08;
   double lift_pitch_rad = 0.25;

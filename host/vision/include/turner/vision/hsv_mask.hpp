@@ -26,8 +26,8 @@ struct Region {
 };
 
 struct Mask {
-  int count = 0;      // white pixels
-  double cx = 0.0;    // their centroid [px], meaningful when count > 0
+  int count = 0;    // white pixels
+  double cx = 0.0;  // their centroid [px], meaningful when count > 0
   double cy = 0.0;
 };
 

@@ -12,7 +12,9 @@ struct Image {
   int height = 0;
   std::vector<std::uint8_t> rgb;  // width · height · 3
 
-  [[nodiscard]] const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+  [[nodiscard]] const std::uint8_t* pixel(int x, int y) const {
+    return &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+  }
   [[nodiscard]] bool empty() const { return rgb.empty(); }
 };
 

@@ -36,7 +36,7 @@ namespace turner::hal::dynamixel {
 enum class SetupState : std::uint8_t { in_progress, done, failed };
 
 struct BusTiming {
-  std::uint32_t last_cycle_us = 0;   // Sync Read sent → last status in, the latest whole period
+  std::uint32_t last_cycle_us = 0;  // Sync Read sent → last status in, the latest whole period
   std::uint32_t worst_cycle_us = 0;
   std::uint32_t cycles = 0;          // whole periods
   std::uint64_t total_cycle_us = 0;  // over the whole periods, for the mean
@@ -126,7 +126,8 @@ class ArmServos {
         if ((answered_ & (1u << i)) != 0) continue;
         // A servo whose last reply came late is still late, not silent.
         if (fault_.kind == wire::JointFaultKind::late && fault_.joint == i + 1) break;
-        const wire::JointFaultKind kind = bad_this_period_ > 0 ? wire::JointFaultKind::bad_reply : wire::JointFaultKind::silent;
+        const wire::JointFaultKind kind =
+            bad_this_period_ > 0 ? wire::JointFaultKind::bad_reply : wire::JointFaultKind::silent;
         report(kind, i, bad_this_period_ > 255 ? 255 : static_cast<std::uint8_t>(bad_this_period_));
         break;
       }
@@ -179,8 +180,8 @@ class ArmServos {
   // watchdog cleared (a previous watchdog trip locks the goals); goal current 0; torque on;
   // watchdog armed (from here on the servos stop by themselves if the firmware does).
   static constexpr std::size_t kSetupSteps = 9;
-  static constexpr std::size_t kQueueBytes = packet_capacity(4 + 3 * kJointCount) + packet_capacity(4 + kJointCount) +
-                                             packet_capacity(4);
+  static constexpr std::size_t kQueueBytes =
+      packet_capacity(4 + 3 * kJointCount) + packet_capacity(4 + kJointCount) + packet_capacity(4);
 
   SetupState fail_setup(wire::JointFaultKind kind, std::uint8_t code) {
     report(kind, step_ % kJointCount, code);
@@ -267,10 +268,12 @@ class ArmServos {
     }
     if (d.size() != address::present_block_bytes) return;
     current_[i] = static_cast<std::int16_t>(d[0] | (d[1] << 8));
-    velocity_[i] = static_cast<std::int32_t>(static_cast<std::uint32_t>(d[2]) | (static_cast<std::uint32_t>(d[3]) << 8) |
-                                             (static_cast<std::uint32_t>(d[4]) << 16) | (static_cast<std::uint32_t>(d[5]) << 24));
-    position_[i] = static_cast<std::int32_t>(static_cast<std::uint32_t>(d[6]) | (static_cast<std::uint32_t>(d[7]) << 8) |
-                                             (static_cast<std::uint32_t>(d[8]) << 16) | (static_cast<std::uint32_t>(d[9]) << 24));
+    velocity_[i] =
+        static_cast<std::int32_t>(static_cast<std::uint32_t>(d[2]) | (static_cast<std::uint32_t>(d[3]) << 8) |
+                                  (static_cast<std::uint32_t>(d[4]) << 16) | (static_cast<std::uint32_t>(d[5]) << 24));
+    position_[i] =
+        static_cast<std::int32_t>(static_cast<std::uint32_t>(d[6]) | (static_cast<std::uint32_t>(d[7]) << 8) |
+                                  (static_cast<std::uint32_t>(d[8]) << 16) | (static_cast<std::uint32_t>(d[9]) << 24));
     if (deadline_passed_) {
       report(wire::JointFaultKind::late, i, 0);
       return;

@@ -27,7 +27,8 @@ constexpr BusBudget bus_budget(std::size_t servos, std::uint32_t baud, std::uint
   const std::size_t status = packet_bytes(1 + address::present_block_bytes);
   b.bytes_out = static_cast<std::uint32_t>(sync_read + sync_write);
   b.bytes_in = static_cast<std::uint32_t>(servos * status);
-  b.wire_us = static_cast<std::uint32_t>((static_cast<std::uint64_t>(b.bytes_out + b.bytes_in) * 10u * 1'000'000u + baud - 1) / baud);
+  b.wire_us = static_cast<std::uint32_t>(
+      (static_cast<std::uint64_t>(b.bytes_out + b.bytes_in) * 10u * 1'000'000u + baud - 1) / baud);
   b.return_delay_us = static_cast<std::uint32_t>(servos) * return_delay_us;
   return b;
 }

@@ -7,17 +7,17 @@
 namespace turner::hal::dynamixel {
 
 namespace address {
-inline constexpr std::uint16_t model_number = 0;           // 2 bytes
-inline constexpr std::uint16_t return_delay_time = 9;      // 1 byte, 2 µs a unit
-inline constexpr std::uint16_t operating_mode = 11;        // 1 byte
-inline constexpr std::uint16_t current_limit = 38;         // 2 bytes
-inline constexpr std::uint16_t torque_enable = 64;         // 1 byte
-inline constexpr std::uint16_t hardware_error_status = 70; // 1 byte
-inline constexpr std::uint16_t bus_watchdog = 98;          // 1 byte, 20 ms a unit
-inline constexpr std::uint16_t goal_current = 102;         // 2 bytes
-inline constexpr std::uint16_t present_current = 126;      // 2 bytes
-inline constexpr std::uint16_t present_velocity = 128;     // 4 bytes
-inline constexpr std::uint16_t present_position = 132;     // 4 bytes
+inline constexpr std::uint16_t model_number = 0;            // 2 bytes
+inline constexpr std::uint16_t return_delay_time = 9;       // 1 byte, 2 µs a unit
+inline constexpr std::uint16_t operating_mode = 11;         // 1 byte
+inline constexpr std::uint16_t current_limit = 38;          // 2 bytes
+inline constexpr std::uint16_t torque_enable = 64;          // 1 byte
+inline constexpr std::uint16_t hardware_error_status = 70;  // 1 byte
+inline constexpr std::uint16_t bus_watchdog = 98;           // 1 byte, 20 ms a unit
+inline constexpr std::uint16_t goal_current = 102;          // 2 bytes
+inline constexpr std::uint16_t present_current = 126;       // 2 bytes
+inline constexpr std::uint16_t present_velocity = 128;      // 4 bytes
+inline constexpr std::uint16_t present_position = 132;      // 4 bytes
 // One Sync Read takes current, velocity and position: 126…135.
 inline constexpr std::uint16_t present_block = present_current;
 inline constexpr std::uint16_t present_block_bytes = 10;

@@ -68,10 +68,10 @@ struct Packet {
 
 enum class DecodeError : std::uint8_t {
   none,
-  bad_crc,      // the packet arrived whole but its CRC does not match
-  bad_length,   // LEN too small to hold INST and CRC
-  too_long,     // LEN beyond the buffer: not a packet this bus sends
-  bad_stuffing, // FF FF FD followed by neither FD nor the end of a valid packet
+  bad_crc,       // the packet arrived whole but its CRC does not match
+  bad_length,    // LEN too small to hold INST and CRC
+  too_long,      // LEN beyond the buffer: not a packet this bus sends
+  bad_stuffing,  // FF FF FD followed by neither FD nor the end of a valid packet
 };
 const char* decode_error_text(DecodeError e);
 
@@ -103,8 +103,8 @@ class PacketDecoder {
   std::size_t matched_ = 0;  // header bytes seen so far
   std::uint8_t id_ = 0;
   std::uint16_t length_ = 0;
-  std::size_t size_ = 0;     // body bytes stored in buffer_
-  std::uint16_t crc_ = 0;    // over every byte before the CRC field, as received
+  std::size_t size_ = 0;   // body bytes stored in buffer_
+  std::uint16_t crc_ = 0;  // over every byte before the CRC field, as received
 };
 
 }  // namespace turner::hal::dynamixel

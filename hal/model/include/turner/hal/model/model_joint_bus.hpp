@@ -21,11 +21,13 @@ class ModelJointBus {
 
   bool write_torques(Arm arm, const PerJoint<float>& torque) {
     arm_plant(arm).advance(torque, period_s_, kSubsteps,
-                       [](const PerJoint<float>&, const PerJoint<float>&) { return PerJoint<float>{}; });
+                           [](const PerJoint<float>&, const PerJoint<float>&) { return PerJoint<float>{}; });
     return true;
   }
 
-  [[nodiscard]] const plant::DecoupledArmPlant& plant(Arm arm) const { return arm == Arm::leader ? leader_ : follower_; }
+  [[nodiscard]] const plant::DecoupledArmPlant& plant(Arm arm) const {
+    return arm == Arm::leader ? leader_ : follower_;
+  }
 
  private:
   static constexpr float kEncoderCounts = 4096.0f;

@@ -14,11 +14,10 @@ class HostClock {
 
   HostClock() : start_(Clock::now()) {}
 
-  [[nodiscard]] std::uint32_t periods() const {
-    return static_cast<std::uint32_t>((Clock::now() - start_) / kPeriod);
-  }
+  [[nodiscard]] std::uint32_t periods() const { return static_cast<std::uint32_t>((Clock::now() - start_) / kPeriod); }
   [[nodiscard]] std::uint32_t now_us() const {
-    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start_).count());
+    return static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start_).count());
   }
   // When period k begins.
   [[nodiscard]] Clock::time_point period_start(std::uint32_t k) const { return start_ + k * kPeriod; }

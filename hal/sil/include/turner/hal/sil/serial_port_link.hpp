@@ -19,7 +19,7 @@
 namespace LibSerial {
 class SerialPort;
 enum class BaudRate : speed_t;
-}
+}  // namespace LibSerial
 
 namespace turner::hal::sil {
 
