@@ -54,11 +54,10 @@ TaskPlan::TaskPlan(PlanarPosition object, const OperatorStyle& style) : put_time
   // delicate ones past a minimum: at short T the slack comes out of reaching, down to its own
   // minimum, and only then out of carrying (a hurried carry throws the object).
   // The put's descent turns the blade from the carry's tilt to tip down while it drops onto
-  // the tray: in 0.45 s the follower's wrist and elbow (not led there, see leading_motion)
-  // lag and then overshoot, and in three 4 s puts of the light pancake the blade stalled a
-  // millimetre above the tray while the pancake's overhanging edge already lay on it, 22 to
-  // 122 ms before the blade came down; in 0.6 s, the time taken from the reach, blade and
-  // pancake meet within 6 ms.
+  // the tray. Hurried, the follower's wrist and elbow (not led there, see leading_motion) lag
+  // and overshoot, and the blade stalls above the tray while the object already lies on it, so
+  // t_f comes late; its 0.6 s minimum, taken from the reach, lets blade and object land
+  // together (docs/results/2026-12-17-sil-world.md).
   std::array<double, 5> share = {0.24 * (1 + j[0]), 0.20 * (1 + j[1]), 0.12 * (1 + j[2]), 0.32 * (1 + j[3]),
                                  0.12 * (1 + j[4])};
   constexpr std::array<double, 5> kMinimum_s = {0.5, 0.45, 0.5, 0.6, 0.6};
