@@ -6,7 +6,7 @@
 // a step (55 K in the worst of its nine ticks), 230 KB of flash and 1.6 KB of state, and on
 // the synthetic demonstrations predicts better than 2 × 64 and 3 × 96 (validation MSE
 // 2.3e-3 against 2.9e-3 and 3.5e-3 after 150 epochs); 4 × 128 would need 109 K
-// instructions a tick. README, "S2SM model size on the device", has the whole comparison.
+// instructions a tick. docs/results/2026-12-17-s2sm-model.md has the whole comparison.
 #pragma once
 
 #include <cstdint>

@@ -32,7 +32,7 @@ struct TrainConfig {
   // α of the S2SM feedback (bptt.hpp). Half and half by default: with α = 1 (the model's
   // whole follower prediction fed back) training on the synthetic demonstrations stalls near
   // the targets' variance (validation MSE 0.13–0.19, warm-up or not), with α = 0.5 it
-  // reaches 2.0e-3 in 300 epochs (README, "Training the S2SM model").
+  // reaches 2.0e-3 in 300 epochs (docs/results/2026-12-15-s2sm-training.md).
   double feedback = 0.5;
   // α rises linearly from 0 over these first epochs: the network first learns the one-step
   // prediction from recorded inputs, then comes to rely on its own. Started at full
