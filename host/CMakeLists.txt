@@ -10,6 +10,7 @@ add_library(turner_mujoco INTERFACE)
 target_link_libraries(turner_mujoco INTERFACE ${TURNER_MUJOCO_LIBRARY})
 target_include_directories(turner_mujoco SYSTEM INTERFACE ${TURNER_MUJOCO_INCLUDE})
 
+add_subdirectory(cpu_level)
 add_subdirectory(vision)
 add_subdirectory(dataset)
 add_subdirectory(nn)
@@ -40,5 +41,5 @@ add_executable(turner
   turner/teleop_rig_command.cpp
   turner/train_command.cpp
 )
-target_link_libraries(turner PRIVATE turner_sim turner_sil turner_selfsup turner_nn_host turner_link turner_firmware CLI11::CLI11 fmt::fmt)
+target_link_libraries(turner PRIVATE turner_cpu_level turner_sim turner_sil turner_selfsup turner_nn_host turner_link turner_firmware CLI11::CLI11 fmt::fmt)
 turner_host_code(turner)

@@ -31,14 +31,3 @@ target_include_directories(turner_nn_host PUBLIC include)
 target_link_libraries(turner_nn_host PUBLIC turner_dataset)
 target_link_libraries(turner_nn_host PUBLIC turner_common Eigen3::Eigen fmt::fmt Threads::Threads)
 turner_host_code(turner_nn_host)
-
-# The trainer's matrix products are most of its time: let Eigen use the build machine's
-# vector units (AVX2/AVX-512 and FMA on the machines this runs on). Off for a portable binary.
-# Public: Eigen's object layout depends on the vector width, so everything that includes
-# these headers must be compiled alike.
-option(TURNER_NN_NATIVE "Compile the trainer for the build machine's CPU (-march=native)" ON)
-if(TURNER_NN_NATIVE)
-  # GCC 12 warns about its own AVX-512 intrinsic headers as Eigen inlines them (a known
-  # false positive of -Wmaybe-uninitialized).
-  target_compile_options(turner_nn_host PUBLIC -march=native -Wno-maybe-uninitialized)
-endif()

@@ -88,8 +88,8 @@ cp "$root/data/a.tmb" "$root/data/damaged.tmb"
 printf 'X' | dd of="$root/data/damaged.tmb" bs=1 seek=300 conv=notrunc status=none
 
 (cd "$root" && find . | cpio -o -H newc --quiet) >"$work/initrd.cpio"
-# -cpu max: the host programs are built for this machine (-march=native in places), and
-# TCG emulates what it offers.
+# -cpu max: the host programs are built for the host build's level (x86-64-v3 by default;
+# AVX2 and FMA), which TCG's most capable CPU offers.
 echo "booting $package ($(du -h "$work/initrd.cpio" | cut -f1) initramfs) under qemu-system-x86_64, no KVM"
 timeout 240 qemu-system-x86_64 -cpu max -m 1024 -smp 2 -kernel "$vmlinuz" -initrd "$work/initrd.cpio" \
   -append "console=ttyS0 panic=-1 quiet" -nographic -no-reboot >"$work/console.log" 2>&1 || true

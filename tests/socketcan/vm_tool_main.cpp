@@ -1,6 +1,5 @@
 // The device commands of the turner tool (the same sources) in an executable without the
-// trainer, which is compiled for the build machine's CPU (-march=native) and would not run
-// on the CPU QEMU emulates for the SocketCAN test VM.
+// SIL world and the trainer, so that the SocketCAN test VM's initramfs needs few libraries.
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
