@@ -25,5 +25,5 @@ foreach(target frame_decoder blob_parser)
   add_test(NAME fuzz_${target}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${binary} ${TURNER_FUZZ_SECONDS}
                    ${CMAKE_CURRENT_BINARY_DIR}/corpus-${target} $<$<STREQUAL:${target},blob_parser>:$<TARGET_FILE:turner>>)
-  set_tests_properties(fuzz_${target} PROPERTIES LABELS "host;fuzz" TIMEOUT 120)
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 120)
 endforeach()

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/TurnerTests.cmake)
 
 add_executable(turner-tests-common
   bilateral_rig_test.cpp
@@ -16,7 +16,7 @@ add_executable(turner-tests-common
 )
 target_link_libraries(turner-tests-common PRIVATE turner_common turner_sim GTest::gtest_main)
 turner_host_code(turner-tests-common)
-gtest_discover_tests(turner-tests-common DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
+turner_gtests(turner-tests-common UNIT "*")
 add_subdirectory(nn)
 add_subdirectory(wire)
 add_subdirectory(sil)

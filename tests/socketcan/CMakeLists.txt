@@ -12,4 +12,4 @@ turner_host_code(turner-vm-tool)
 add_test(NAME socketcan_vm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_vm.sh $<TARGET_FILE:turner> $<TARGET_FILE:turner-vm-tool>
                  $<TARGET_FILE:turner-device> ${CMAKE_BINARY_DIR}/socketcan-cache)
-set_tests_properties(socketcan_vm PROPERTIES LABELS "host;e2e" TIMEOUT 300 RUN_SERIAL ON SKIP_RETURN_CODE 77)
+set_tests_properties(socketcan_vm PROPERTIES LABELS e2e TIMEOUT 300 RUN_SERIAL ON SKIP_RETURN_CODE 77)

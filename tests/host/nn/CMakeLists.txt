@@ -9,7 +9,8 @@ add_executable(turner-tests-nn
 )
 target_link_libraries(turner-tests-nn PRIVATE turner_nn_host GTest::gtest_main)
 turner_host_code(turner-tests-nn)
-gtest_discover_tests(turner-tests-nn DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
+turner_gtests(turner-tests-nn UNIT "*")
 
 add_test(NAME nn_cli_pipeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_pipeline_test.sh $<TARGET_FILE:turner>)
-set_tests_properties(nn_cli_pipeline PROPERTIES LABELS host TIMEOUT 120)
+set_tests_properties(nn_cli_pipeline PROPERTIES LABELS unit TIMEOUT 120)
+add_dependencies(turner-unit-tests turner)

@@ -5,4 +5,5 @@ add_executable(turner-tests-selfsup
 )
 target_link_libraries(turner-tests-selfsup PRIVATE turner_selfsup GTest::gtest_main)
 turner_host_code(turner-tests-selfsup)
-gtest_discover_tests(turner-tests-selfsup DISCOVERY_TIMEOUT 60 PROPERTIES LABELS host TIMEOUT 900)
+# The grid, the protocol's settings and the trial log run without a world.
+turner_gtests(turner-tests-selfsup UNIT "SelfsupGrid.*:SelfsupProtocol.*:SelfsupTrialLog.*" DISCOVERY_TIMEOUT 60 TIMEOUT 900)

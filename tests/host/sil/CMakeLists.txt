@@ -13,4 +13,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TURNER_TESTS_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 target_link_libraries(turner-tests-sil PRIVATE turner_sil turner_vision turner_dataset PkgConfig::TURNER_TESTS_HDF5 GTest::gtest_main)
 turner_host_code(turner-tests-sil)
-gtest_discover_tests(turner-tests-sil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS host)
+# The detector, the dataset files, the object-end names and the vision run without a world.
+turner_gtests(turner-tests-sil
+              UNIT "CompletionTimeDetector.*:EpisodeFile.*:Manifest.*:ObjectEndNames.*:Hsv.*:HsvMask.*:Png.*:PlateCalibration.*"
+              DISCOVERY_TIMEOUT 60)

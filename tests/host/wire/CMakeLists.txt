@@ -7,4 +7,4 @@ add_executable(turner-tests-wire
 )
 target_link_libraries(turner-tests-wire PRIVATE turner_firmware turner_hal_model turner_hal_sil turner_nn_host GTest::gtest_main)
 turner_host_code(turner-tests-wire)
-gtest_discover_tests(turner-tests-wire DISCOVERY_TIMEOUT 30 PROPERTIES LABELS host)
+turner_gtests(turner-tests-wire UNIT "*")
