@@ -36,10 +36,13 @@ if(NOT CMAKE_CROSSCOMPILING)
   endif()
 
   # AddressSanitizer and UndefinedBehaviorSanitizer over the host code (./run test builds the
-  # unit tier so); any report ends the test that made it.
+  # unit tier so); any report ends the test that made it. GCC's flow analysis sees through the
+  # instrumentation poorly, and -Wmaybe-uninitialized then flags the standard library's own
+  # std::function and <regex>: that one warning is off in this build.
   option(TURNER_SANITIZE "Build the host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
   if(TURNER_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                        -Wno-maybe-uninitialized)
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()

@@ -123,16 +123,15 @@ void ask_for_real_time(const char* who) {
   }
 }
 
-int run_dynamixel(const std::string& leader_path, const std::string& follower_path, std::uint32_t baud,
+int run_dynamixel(hal::sil::SerialPortLink& leader, hal::sil::SerialPortLink& follower, std::uint32_t baud,
                   const std::string& can_interface, const device::DeviceParts& parts) {
   hal::dynamixel::ArmServoConfig servos = hal::dynamixel::crane_x7_servos();
   servos.baud = baud;
-  hal::sil::SerialPortLink leader(leader_path, baud), follower(follower_path, baud);
   DynamixelBus bus(leader, follower, servos, servos);
   ask_for_real_time("turner-device");
   set_up(bus, leader, follower);
-  fmt::print("turner-device: servos set up on {} (leader) and {} (follower) at {} baud\n", leader_path, follower_path,
-             baud);
+  fmt::print("turner-device: servos set up on {} (leader) and {} (follower) at {} baud\n", leader.path(),
+             follower.path(), baud);
   std::fflush(stdout);
   const auto begin = [&](const hal::sil::HostClock& clock) {
     const std::uint32_t start = clock.now_us();
@@ -195,12 +194,14 @@ int main(int argc, char** argv) {
       });
     }
     if (plant == "dynamixel") {
+      // The ports first: a wrong path is refused before the world is loaded.
+      hal::sil::SerialPortLink leader(leader_bus, baud), follower(follower_bus, baud);
       // The SIL world's identified arms: the controller as the SIL and the emulated servos
       // have it (a real pair would be configured with its own identification).
       sil::World world(sil::default_object(sil::ObjectKind::pancake));
       const control::ControllerConfig config = sil::sil_controller_config(world);
       const device::DeviceParts parts{flash, config, seconds, g_stop};
-      return run_dynamixel(leader_bus, follower_bus, baud, can_interface, parts);
+      return run_dynamixel(leader, follower, baud, can_interface, parts);
     }
     sil::World world(sil::default_object(sil::ObjectKind::pancake));
     world.reset(kRestPose, kRestPose, sil::grid_position(sil::GridPosition::center), 0.0);
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
           bus, [](auto&) {}, advance, link, fd, parts);
     });
   } catch (const std::exception& e) {
-    fmt::print(stderr, "turner-device: {}\n", e.what());
+    fmt::print(stderr, "turner-device: error: {}\n", e.what());
     return 1;
   }
 }

@@ -55,6 +55,11 @@ std::vector<std::uint8_t> read_file(const std::string& path) {
 
 void run(const FlashOptions& o) {
   const std::vector<std::uint8_t> blob = read_file(o.model);
+  if (blob.empty()) {
+    throw std::invalid_argument(o.model +
+                                " is empty (0 bytes), not a model blob: flash the file that 'turner train' or "
+                                "'turner quantize' wrote");
+  }
   std::uint32_t crc = 0;
   if (!o.unchecked) {
     const auto parsed = nn::parse_model_blob(blob);

@@ -33,6 +33,57 @@ void number(text::TextSink& s, Field f, std::int64_t v) {
   }
 }
 
+void refusal(text::TextSink& s, const Error& e) {
+  s.append("model blob refused: ").append(field_name(e.field));
+  if (e.layer != 0) s.append(" of layer ").append_uint(e.layer);
+  const bool per_element = e.problem == Problem::not_finite || e.problem == Problem::empty_range ||
+                           (e.problem == Problem::out_of_range && e.field != Field::layers && e.field != Field::units &&
+                            e.field != Field::cell_frac_bits && e.field != Field::input_headroom);
+  if (per_element) s.append(" at element ").append_uint(e.index);
+  s.append(" ");
+  switch (e.problem) {
+    case Problem::truncated:
+      s.append("needs ").append_int(e.expected).append(" bytes, the blob has ").append_int(e.found);
+      break;
+    case Problem::misaligned: s.append("is not 4-byte aligned"); break;
+    case Problem::wrong_value:
+      s.append("is ");
+      number(s, e.field, e.found);
+      s.append(", expected ");
+      number(s, e.field, e.expected);
+      break;
+    case Problem::unsupported:
+      s.append("is ").append_int(e.found).append(", which this build does not read");
+      if (e.expected != 0) s.append(" (it reads ").append_int(e.expected).append(")");
+      break;
+    case Problem::beyond_capacity:
+      s.append("is ").append_int(e.found).append(", beyond the capacity of ").append_int(e.expected);
+      break;
+    case Problem::not_multiple:
+      s.append("is ").append_int(e.found).append(", not a multiple of ").append_int(e.expected);
+      break;
+    case Problem::not_finite: s.append("is not a finite number"); break;
+    case Problem::empty_range: s.append("has its minimum not below its maximum"); break;
+    case Problem::out_of_range:
+      s.append("is ").append_int(e.found).append(", outside ").append_int(e.lower).append("..").append_int(e.expected);
+      break;
+    case Problem::size_mismatch: break;  // declared_size() words it
+  }
+  s.append("; ").append(advice(e.field));
+}
+
+// The header's word first: it is what was meant, the bytes are what arrived.
+void declared_size(text::TextSink& s, const Error& e) {
+  s.append("model blob refused: the header declares a ").append(field_name(e.field)).append(" of ");
+  s.append_int(e.found).append(" bytes but the file holds ").append_int(e.expected).append(" (");
+  if (e.found > e.expected) {
+    s.append("truncated");
+  } else {
+    s.append_int(e.expected - e.found).append(" bytes more than the blob");
+  }
+  s.append(": copy it again or export it again)");
+}
+
 }  // namespace
 
 const char* field_name(Field f) {
@@ -70,41 +121,11 @@ const char* field_name(Field f) {
 std::size_t describe(const Error& e, std::span<char> out) {
   if (out.empty()) return 0;
   text::TextSink s(out.first(out.size() - 1));
-  s.append("model blob refused: ").append(field_name(e.field));
-  if (e.layer != 0) s.append(" of layer ").append_uint(e.layer);
-  const bool per_element = e.problem == Problem::not_finite || e.problem == Problem::empty_range ||
-                           (e.problem == Problem::out_of_range && e.field != Field::layers && e.field != Field::units &&
-                            e.field != Field::cell_frac_bits && e.field != Field::input_headroom);
-  if (per_element) s.append(" at element ").append_uint(e.index);
-  s.append(" ");
-  switch (e.problem) {
-    case Problem::truncated:
-      s.append("needs ").append_int(e.expected).append(" bytes, the blob has ").append_int(e.found);
-      break;
-    case Problem::misaligned: s.append("is not 4-byte aligned"); break;
-    case Problem::wrong_value:
-      s.append("is ");
-      number(s, e.field, e.found);
-      s.append(", expected ");
-      number(s, e.field, e.expected);
-      break;
-    case Problem::unsupported:
-      s.append("is ").append_int(e.found).append(", which this build does not read");
-      if (e.expected != 0) s.append(" (it reads ").append_int(e.expected).append(")");
-      break;
-    case Problem::beyond_capacity:
-      s.append("is ").append_int(e.found).append(", beyond the capacity of ").append_int(e.expected);
-      break;
-    case Problem::not_multiple:
-      s.append("is ").append_int(e.found).append(", not a multiple of ").append_int(e.expected);
-      break;
-    case Problem::not_finite: s.append("is not a finite number"); break;
-    case Problem::empty_range: s.append("has its minimum not below its maximum"); break;
-    case Problem::out_of_range:
-      s.append("is ").append_int(e.found).append(", outside ").append_int(e.lower).append("..").append_int(e.expected);
-      break;
+  if (e.problem == Problem::size_mismatch) {
+    declared_size(s, e);
+  } else {
+    refusal(s, e);
   }
-  s.append("; ").append(advice(e.field));
   const std::size_t n = s.view().size();
   out[n] = '\0';
   return n;

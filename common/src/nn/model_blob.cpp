@@ -155,9 +155,10 @@ Expected<ModelView, Error> parse_model_blob(std::span<const std::uint8_t> bytes)
   if (version != blob::kFormatVersion)
     return refuse(Field::version, Problem::unsupported, version, blob::kFormatVersion);
   const std::uint32_t total = read<std::uint32_t>(bytes, blob::header::kTotalBytes);
-  if (total != bytes.size() || total % 4 != 0) {
-    return refuse(Field::total_bytes, Problem::wrong_value, total, static_cast<std::uint32_t>(bytes.size()));
+  if (total != bytes.size()) {
+    return refuse(Field::total_bytes, Problem::size_mismatch, total, static_cast<std::uint32_t>(bytes.size()));
   }
+  if (total % 4 != 0) return refuse(Field::total_bytes, Problem::not_multiple, total, 4);
   const std::uint32_t stored_crc = read<std::uint32_t>(bytes, total - 4);
   const std::uint32_t crc = codec::crc32(bytes.first(total - 4));
   if (crc != stored_crc) return refuse(Field::crc, Problem::wrong_value, stored_crc, crc);

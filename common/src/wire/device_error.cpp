@@ -56,6 +56,12 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
           .append(": a model is committed only in idle; send 'turner mode idle'");
       break;
     case ErrorCode::upload_too_large:
+      if (e.a == 0) {
+        t.append(
+            "the upload is empty (0 bytes), not a model: flash the file that 'turner train' or 'turner quantize' "
+            "wrote");
+        break;
+      }
       t.append("the model is ").append_uint(e.a).append(" bytes, the device's slots hold ").append_uint(e.b);
       t.append(": train a smaller model");
       break;

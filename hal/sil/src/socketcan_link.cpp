@@ -19,11 +19,12 @@ SocketCanLink::SocketCanLink(const std::string& interface) {
   socket_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK, CAN_RAW);
   if (socket_ < 0) {
     if (errno == EAFNOSUPPORT) {
-      throw std::runtime_error(
-          "this kernel has no SocketCAN (AF_CAN): load the can and can-raw modules, or run "
-          "where they exist (tests/socketcan boots such a kernel)");
+      throw std::runtime_error("cannot use CAN interface '" + interface +
+                               "': this kernel has no SocketCAN (AF_CAN): load the can and can-raw modules "
+                               "(modprobe can-raw), or use --pty; tests/socketcan boots a kernel that has them");
     }
-    throw std::runtime_error(std::string("cannot open a CAN socket: ") + std::strerror(errno));
+    throw std::runtime_error("cannot open a CAN socket for '" + interface + "': " + std::strerror(errno) +
+                             ": check that SocketCAN is usable here (modprobe can-raw), or use --pty");
   }
   const unsigned index = if_nametoindex(interface.c_str());
   if (index == 0) {

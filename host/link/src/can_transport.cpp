@@ -26,11 +26,12 @@ CanTransport::CanTransport(const std::string& interface) : interface_(interface)
   raw_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK, CAN_RAW);
   if (raw_ < 0) {
     if (errno == EAFNOSUPPORT) {
-      no_can(
-          "this kernel has no SocketCAN (AF_CAN): load the can, can-raw and can-isotp modules (modprobe can-raw "
-          "can-isotp), or use --serial; ctest's socketcan_vm boots a kernel that has them");
+      no_can("cannot use CAN interface '" + interface +
+             "': this kernel has no SocketCAN (AF_CAN): load the can, can-raw and can-isotp modules (modprobe can-raw "
+             "can-isotp), or use --serial PATH; ctest's socketcan_vm boots a kernel that has them");
     }
-    no_can(std::string("cannot open a CAN socket: ") + std::strerror(errno));
+    no_can("cannot open a CAN socket for '" + interface + "': " + std::strerror(errno) +
+           ": check that SocketCAN is usable here (modprobe can-raw), or use --serial PATH");
   }
   const unsigned index = if_nametoindex(interface.c_str());
   if (index == 0) {

@@ -35,14 +35,14 @@ SerialTransport::SerialTransport(const std::string& path, int baud)
       port_(std::make_unique<LibSerial::SerialPort>()),
       frame_buffer_(wire::kMaxSerialFrameBytes),
       decoder_(frame_buffer_) {
-  hal::sil::open_raw_serial_port(
-      *port_, path, baud_rate(baud),
-      "check the path (turner-device prints it; QEMU prints 'char device redirected to ...')");
+  if (const auto problem = hal::sil::open_raw_serial_port(
+          port_, path, baud_rate(baud),
+          "give the device's tty, e.g. /dev/ttyUSB0, or the pseudo-terminal that turner-device printed (QEMU prints "
+          "'char device redirected to ...')"))
+    throw std::runtime_error(*problem);
 }
 
-SerialTransport::~SerialTransport() {
-  if (port_->IsOpen()) port_->Close();
-}
+SerialTransport::~SerialTransport() { hal::sil::close_serial_port(port_); }
 
 std::string SerialTransport::name() const { return "serial " + path_ + " at " + std::to_string(baud_) + " baud"; }
 

@@ -20,12 +20,18 @@ LoadedSplit load_split(const std::filesystem::path& folder, const SplitOptions& 
     // Only successes teach the task; a failure is neither trained on nor validated against.
     if (!entry.success) continue;
     if (options.include && !options.include(entry)) continue;
+    const std::filesystem::path file = folder / entry.file;
     dataset::Episode e;
     try {
-      e = dataset::read_episode(folder / entry.file);
+      e = dataset::read_episode(file);
+    } catch (const std::exception& error) {
+      out.skipped.push_back({entry.id, error.what()});  // names the file
+      continue;
+    }
+    try {
       check_episode(e);
     } catch (const std::exception& error) {
-      out.skipped.push_back({entry.id, error.what()});
+      out.skipped.push_back({entry.id, file.string() + ": " + error.what()});
       continue;
     }
     // Images are not model inputs; dropping them keeps a large dataset in memory.
@@ -39,9 +45,20 @@ LoadedSplit load_split(const std::filesystem::path& folder, const SplitOptions& 
     (entry.split == dataset::Split::train ? out.split.training : out.split.validation).push_back(std::move(e));
   }
   if (out.split.training.empty() || out.split.validation.empty()) {
-    throw std::runtime_error(folder.string() + ": no successful " +
-                             (out.split.training.empty() ? std::string("training") : std::string("validation")) +
-                             " episode to use (" + std::to_string(out.skipped.size()) + " unreadable)");
+    std::string message = folder.string() + ": no successful " +
+                          (out.split.training.empty() ? std::string("training") : std::string("validation")) +
+                          " episode to use";
+    if (out.skipped.empty()) {
+      message += ": the manifest lists none; record more with `turner collect`";
+    } else {
+      message += "; " + std::to_string(out.skipped.size()) + " could not be read:";
+      for (std::size_t k = 0; k < out.skipped.size(); ++k) {
+        message += (k == 0 ? " " : "; ") + out.skipped[k].reason;
+      }
+      message += ". Copy or record them again (`turner collect` resumes), or drop them from " +
+                 (folder / dataset::Manifest::kFileName).string();
+    }
+    throw std::runtime_error(message);
   }
   return out;
 }

@@ -108,9 +108,21 @@ TEST_F(Blob, DamagedByteFailsTheCrc) {
   expect_field(refusal(float_bytes, flip, false), nn::blob::Field::crc, "copy it again");
 }
 
-TEST_F(Blob, TruncatedBlobIsRefused) {
+TEST_F(Blob, TruncatedOrExtendedBlobIsRefused) {
   const auto cut = [](std::vector<std::uint8_t>& b) { b.resize(b.size() - 8); };
-  expect_field(refusal(float_bytes, cut, false), nn::blob::Field::total_bytes, "expected");
+  const std::string whole = std::to_string(float_bytes.size()), held = std::to_string(float_bytes.size() - 8);
+  expect_field(refusal(float_bytes, cut, false), nn::blob::Field::total_bytes,
+               "the header declares a total size of " + whole + " bytes but the file holds " + held +
+                   " (truncated: copy it again or export it again)");
+  const auto extended = [](std::vector<std::uint8_t>& b) { b.resize(b.size() + 4); };
+  expect_field(refusal(float_bytes, extended, false), nn::blob::Field::total_bytes,
+               "but the file holds " + std::to_string(float_bytes.size() + 4) + " (4 bytes more than the blob");
+  const auto odd = [](std::vector<std::uint8_t>& b) {
+    b.push_back(0);
+    const auto n = static_cast<std::uint32_t>(b.size());
+    std::memcpy(b.data() + h::kTotalBytes, &n, sizeof n);
+  };
+  expect_field(refusal(float_bytes, odd, false), nn::blob::Field::total_bytes, "not a multiple of 4");
   const auto header_only = [](std::vector<std::uint8_t>& b) { b.resize(50); };
   expect_field(refusal(float_bytes, header_only, false), nn::blob::Field::header, "needs 104 bytes, the blob has 50");
 }

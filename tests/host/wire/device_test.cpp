@@ -154,6 +154,16 @@ TEST_F(Device, ALargerBlobThanTheSlotIsRefusedAtBegin) {
   const auto e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); }));
   ASSERT_TRUE(e);
   EXPECT_EQ(e->code, wire::ErrorCode::upload_too_large);
+  EXPECT_NE(text(*e).find("train a smaller model"), std::string::npos) << text(*e);
+}
+
+TEST_F(Device, AnEmptyUploadIsRefusedAsNoModelAtAll) {
+  const wire::UploadBegin begin{0, 0};
+  const auto e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); }));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::upload_too_large);
+  EXPECT_NE(text(*e).find("the upload is empty (0 bytes), not a model"), std::string::npos) << text(*e);
+  EXPECT_EQ(text(*e).find("smaller"), std::string::npos) << text(*e);
 }
 
 TEST_F(Device, ModesEnterOnlyFromIdleAndSafeIsLatched) {

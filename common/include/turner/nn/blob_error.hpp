@@ -45,8 +45,9 @@ enum class Problem : std::uint8_t {
   beyond_capacity,  // found > expected (the capacity)
   not_multiple,     // found is not a multiple of expected
   not_finite,
-  empty_range,   // min ≥ max
-  out_of_range,  // found outside [expected_min, expected]
+  empty_range,    // min ≥ max
+  out_of_range,   // found outside [expected_min, expected]
+  size_mismatch,  // the header declares found bytes, the blob holds expected
 };
 
 struct Error {
@@ -61,8 +62,9 @@ struct Error {
 
 const char* field_name(Field f);
 
-// "model blob refused: <field> <what is wrong> (<numbers>); <what to do>", NUL-terminated and
-// truncated to fit; returns the characters written, without the NUL.
+// "model blob refused: <field> <what is wrong> (<numbers>); <what to do>" (for a size
+// mismatch: "the header declares ... but the file holds ... (<what to do>)"), NUL-terminated
+// and truncated to fit; returns the characters written, without the NUL.
 std::size_t describe(const Error& error, std::span<char> out);
 
 }  // namespace turner::nn::blob

@@ -27,7 +27,7 @@ struct SplitOptions {
 
 struct SkippedEpisode {
   std::string id;
-  std::string reason;
+  std::string reason;  // names the file and says why it could not be used
 };
 
 struct LoadedSplit {
@@ -36,7 +36,8 @@ struct LoadedSplit {
 };
 
 // Throws std::runtime_error for a folder without a readable manifest, or when no
-// successful episode is left for training or for validation.
+// successful episode is left for training or for validation (naming the episodes that could
+// not be read, and why).
 LoadedSplit load_split(const std::filesystem::path& folder, const SplitOptions& options = {});
 
 }  // namespace turner::nn_host

@@ -26,17 +26,24 @@ namespace turner::hal::sil {
 // libserial's name for a baud rate; nothing for rates it has no name for.
 std::optional<LibSerial::BaudRate> libserial_baud_rate(std::int64_t baud);
 
-// Opens a serial device for binary traffic, as every serial user here does: it must exist
-// (else missing_hint says where to look), be a terminal, and not be held by another program
-// (an advisory lock, so a second tool is refused instead of stealing half of each reply);
-// then raw 8N1 without flow control at the given rate, buffers flushed. Throws
-// std::runtime_error saying what was wrong and what to do; the port is closed again then.
-void open_raw_serial_port(LibSerial::SerialPort& port, const std::string& path, LibSerial::BaudRate rate,
-                          const std::string& missing_hint);
+// Opens a serial device for binary traffic, as every serial user here does: it must exist, be
+// a terminal (libserial is never handed anything else: its destructor throws on a port whose
+// settings it could not read), and not be held by another program (an advisory lock, so a
+// second tool is refused instead of stealing half of each reply); then raw 8N1 without flow
+// control at the given rate, buffers flushed. `port` is a closed port, open afterwards.
+// Returns why it could not be opened instead: one line naming the path, what is wrong and
+// what to do (`where` says where the right path is found); the port is closed again then.
+[[nodiscard]] std::optional<std::string> open_raw_serial_port(std::unique_ptr<LibSerial::SerialPort>& port,
+                                                              const std::string& path, LibSerial::BaudRate rate,
+                                                              const std::string& where);
+
+// Closes the port without throwing, whatever state it is in (libserial throws from Close and
+// from its destructor when it cannot restore a port's settings, e.g. after a hang-up).
+void close_serial_port(std::unique_ptr<LibSerial::SerialPort>& port) noexcept;
 
 class SerialPortLink {
  public:
-  // Throws std::runtime_error naming the path and what to check.
+  // Throws std::runtime_error, one line naming the path, what is wrong and what to do.
   SerialPortLink(const std::string& path, std::uint32_t baud);
   ~SerialPortLink();
   SerialPortLink(const SerialPortLink&) = delete;
