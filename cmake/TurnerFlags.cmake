@@ -1,11 +1,21 @@
 # Compile options by kind of code.
 #
+# Warnings are errors, except in the sanitized build (TURNER_SANITIZE below): GCC 12 raises
+# false -Wmaybe-uninitialized and -Wstringop-overflow warnings on the standard library under
+# ASan's instrumentation, and the plain build of the same sources holds the warnings.
+option(TURNER_SANITIZE "Build the host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TURNER_SANITIZE)
+  set(TURNER_WERROR)
+else()
+  set(TURNER_WERROR -Werror)
+endif()
+#
 # common/ and firmware/ (and everything linked into a firmware image) are freestanding:
 # no exceptions, no RTTI, warnings are errors, every implicit narrowing and every silent
 # float→double promotion is an error.
 set(TURNER_EMBEDDED_OPTIONS
     -fno-exceptions -fno-rtti -fno-threadsafe-statics
-    -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow)
+    -Wall -Wextra ${TURNER_WERROR} -Wconversion -Wdouble-promotion -Wshadow)
 
 function(turner_embedded_code target)
   target_compile_options(${target} PRIVATE ${TURNER_EMBEDDED_OPTIONS})
@@ -13,7 +23,7 @@ endfunction()
 
 # Host-only code (the tool, tests, benchmarks): warnings are errors too, exceptions allowed.
 function(turner_host_code target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra ${TURNER_WERROR})
 endfunction()
 
 # The host build's instruction-set level, one for every host object: Eigen's kernels (the
@@ -36,13 +46,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   endif()
 
   # AddressSanitizer and UndefinedBehaviorSanitizer over the host code (./run test builds the
-  # unit tier so); any report ends the test that made it. GCC's flow analysis sees through the
-  # instrumentation poorly, and -Wmaybe-uninitialized then flags the standard library's own
-  # std::function and <regex>: that one warning is off in this build.
-  option(TURNER_SANITIZE "Build the host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+  # unit tier so); any report ends the test that made it. -O1 with line tables: under the
+  # instrumentation -O2 takes three times as long to compile (Eigen's kernels above all).
   if(TURNER_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                        -Wno-maybe-uninitialized)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1
+                        -Wno-maybe-uninitialized -Wno-stringop-overflow)
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()
