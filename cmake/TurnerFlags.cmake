@@ -40,6 +40,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
     set(TURNER_HOST_MARCH ${TURNER_HOST_ISA})
   endif()
+  if(TURNER_NATIVE)
+    # GCC 12's AVX-512 intrinsics (avx512fintrin.h's deliberately undefined registers) trip
+    # -Wmaybe-uninitialized inside Eigen; the default build keeps the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   if(TURNER_HOST_MARCH)
     add_compile_options(-march=${TURNER_HOST_MARCH})
     message(STATUS "turner: host code built for -march=${TURNER_HOST_MARCH}")
