@@ -95,8 +95,8 @@ void run(const Options& o) {
   if (!view) throw std::invalid_argument(o.model + " is not a model blob turner can read");
   const auto path =
       view->scheme == nn::blob::Scheme::float32 ? sil::InferencePath::float32 : sil::InferencePath::fixed_point;
-  Tally trials, perturbed_trials, stepped_trials;
-  int sil_successes = 0, dxl_successes = 0, perturbed_successes = 0, stepped_successes = 0;
+  Tally trials, perturbed_trials, ideal_trials;
+  int sil_successes = 0, dxl_successes = 0, perturbed_successes = 0, ideal_successes = 0;
   for (const double mass : {0.03, 0.09}) {
     const sil::ObjectSpec object = sil::object_spec(sil::ObjectKind::pancake, mass);
     sil::SilSession session(object, true);
@@ -129,21 +129,20 @@ void run(const Options& o) {
         perturbed_successes += perturbed.episode.success ? 1 : 0;
       }
     }
-    // The SIL joint bus with the goal current in the servos' 2.69 mA steps: what the
-    // Dynamixel path must reproduce if its protocol, units and emulation are exact.
-    std::vector<sil::AutonomousOutcome> stepped;
+    // The same trials with ideal servos (any goal current, any torque at any speed): how much
+    // of the model's success rests on what the real servos cannot do.
+    std::vector<sil::AutonomousOutcome> ideal;
     {
-      sil::AutonomousDevice device(session, path, view->dims, sil::JointPath::sil,
-                                   sil::crane_x7_servos_in_current_steps());
+      sil::AutonomousDevice device(session, path, view->dims, sil::JointPath::sil, sil::ideal_servos());
       device.flash(blob);
-      for (const auto& s : specs) stepped.push_back(device.run(s));
+      for (const auto& s : specs) ideal.push_back(device.run(s));
     }
     sil::AutonomousDevice device(session, path, view->dims, sil::JointPath::dynamixel);
     device.flash(blob);
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const sil::AutonomousOutcome over_bus = device.run(specs[k]);
-      stepped_trials.add(stepped[k].episode, over_bus.episode);
-      stepped_successes += stepped[k].episode.success ? 1 : 0;
+      ideal_trials.add(direct[k].episode, ideal[k].episode);
+      ideal_successes += ideal[k].episode.success ? 1 : 0;
       line(direct[k].episode, over_bus.episode);
       trials.add(direct[k].episode, over_bus.episode);
       sil_successes += direct[k].episode.success ? 1 : 0;
@@ -158,8 +157,8 @@ void run(const Options& o) {
   }
   trials.print("autonomous trials (the flashed model in AUTONOMOUS mode), Dynamixel against SIL");
   fmt::print("  successes: SIL {} of {}, Dynamixel {}\n", sil_successes, trials.episodes, dxl_successes);
-  stepped_trials.print("Dynamixel against the SIL bus in the servos' 2.69 mA current steps");
-  fmt::print("  successes: SIL in current steps {} of {}\n", stepped_successes, stepped_trials.episodes);
+  ideal_trials.print("ideal servos (continuous current, no torque-speed line) against the SIL servos");
+  fmt::print("  successes: ideal servos {} of {}\n", ideal_successes, ideal_trials.episodes);
   if (o.perturbation > 0.0) {
     perturbed_trials.print(
         fmt::format("the same trials, SIL with the torque constant {:+.1f} % off, against SIL", 100.0 * o.perturbation)

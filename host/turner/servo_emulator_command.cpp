@@ -123,12 +123,12 @@ int run(const Options& o) {
   const auto started = Clock::now();
   auto last_step = started;
   const auto present = [&] {
-    leader->servos.set_present(sil::as_float(world.angles(sil::ArmSide::leader)),
-                               sil::as_float(world.velocities(sil::ArmSide::leader)),
-                               sil::as_float(plant.bank(hal::Arm::leader).applied()));
-    follower->servos.set_present(sil::as_float(world.angles(sil::ArmSide::follower)),
-                                 sil::as_float(world.velocities(sil::ArmSide::follower)),
-                                 sil::as_float(plant.bank(hal::Arm::follower).applied()));
+    leader->servos.set_present(
+        sil::as_float(world.angles(sil::ArmSide::leader)), sil::as_float(world.velocities(sil::ArmSide::leader)),
+        sil::as_float(plant.bank(hal::Arm::leader).applied(world.velocities(sil::ArmSide::leader))));
+    follower->servos.set_present(
+        sil::as_float(world.angles(sil::ArmSide::follower)), sil::as_float(world.velocities(sil::ArmSide::follower)),
+        sil::as_float(plant.bank(hal::Arm::follower).applied(world.velocities(sil::ArmSide::follower))));
   };
   present();
   bool reported_setup = false;

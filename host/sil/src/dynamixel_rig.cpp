@@ -119,10 +119,10 @@ void DynamixelRig::connect() {
 
 void DynamixelRig::begin_period() {
   leader_servos_.set_present(as_float(world_.angles(ArmSide::leader)), as_float(world_.velocities(ArmSide::leader)),
-                             as_float(plant_.bank(hal::Arm::leader).applied()));
+                             as_float(plant_.bank(hal::Arm::leader).applied(world_.velocities(ArmSide::leader))));
   follower_servos_.set_present(as_float(world_.angles(ArmSide::follower)),
                                as_float(world_.velocities(ArmSide::follower)),
-                               as_float(plant_.bank(hal::Arm::follower).applied()));
+                               as_float(plant_.bank(hal::Arm::follower).applied(world_.velocities(ArmSide::follower))));
   bus_.request(now_us());
   exchange(leader_end_, leader_servos_);
   exchange(follower_end_, follower_servos_);

@@ -10,19 +10,26 @@
 namespace turner::sil {
 
 ServoParameters crane_x7_servos() {
+  ServoParameters p = ideal_servos();
+  const hal::dynamixel::ArmServoConfig dxl = hal::dynamixel::crane_x7_servos();
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    p.torque_step[i] = static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) *
+                       static_cast<double>(hal::dynamixel::kCurrentUnit_A);
+    p.no_load_speed[i] = static_cast<double>(crane_x7::kNoLoadSpeed_rad_s[i]);
+  }
+  return p;
+}
+
+ServoParameters ideal_servos() {
   ServoParameters p;
   for (std::size_t i = 0; i < kJointCount; ++i) p.torque_limit[i] = crane_x7::kStallTorque[i];
   return p;
 }
 
-ServoParameters crane_x7_servos_in_current_steps() {
-  ServoParameters p = crane_x7_servos();
-  const hal::dynamixel::ArmServoConfig dxl = hal::dynamixel::crane_x7_servos();
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    p.torque_step[i] = static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) *
-                       static_cast<double>(hal::dynamixel::kCurrentUnit_A);
-  }
-  return p;
+double torque_speed_bound(double torque, double omega, double limit, double no_load_speed) {
+  if (no_load_speed <= 0.0) return std::clamp(torque, -limit, limit);
+  const double used = omega / no_load_speed;
+  return std::clamp(torque, std::max(-limit, -limit * (1.0 + used)), std::min(limit, limit * (1.0 - used)));
 }
 
 PerJoint<float> ServoBank::encoder(const PerJoint<double>& theta) const {
@@ -44,6 +51,14 @@ void ServoBank::command(const PerJoint<float>& torque) {
 }
 
 void ServoBank::advance() { applied_ = pending_; }
+
+PerJoint<double> ServoBank::applied(const PerJoint<double>& omega) const {
+  PerJoint<double> out{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    out[i] = torque_speed_bound(applied_[i], omega[i], parameters_.torque_limit[i], parameters_.no_load_speed[i]);
+  }
+  return out;
+}
 
 void ServoBank::reset() {
   pending_ = {};

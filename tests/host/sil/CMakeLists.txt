@@ -5,6 +5,7 @@ add_executable(turner-tests-sil
   leader_model_test.cpp
   dataset_test.cpp
   object_end_test.cpp
+  servo_test.cpp
   sil_trial_test.cpp
   vision_test.cpp
 )
@@ -15,5 +16,5 @@ target_link_libraries(turner-tests-sil PRIVATE turner_sil turner_vision turner_d
 turner_host_code(turner-tests-sil)
 # The detector, the dataset files, the object-end names and the vision run without a world.
 turner_gtests(turner-tests-sil
-              UNIT "CompletionTimeDetector.*:EpisodeFile.*:Manifest.*:ObjectEndNames.*:Hsv.*:HsvMask.*:Png.*:PlateCalibration.*"
+              UNIT "CompletionTimeDetector.*:TorqueSpeedLine.*:SilServos.*:EpisodeFile.*:Manifest.*:ObjectEndNames.*:Hsv.*:HsvMask.*:Png.*:PlateCalibration.*"
               DISCOVERY_TIMEOUT 60)

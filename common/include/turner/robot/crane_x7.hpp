@@ -39,13 +39,15 @@ inline constexpr PerJoint<float> kCutoff_rad_s = {15.0f, 15.0f, 20.0f, 20.0f, 20
 // Servo stall torques at 12 V: θ2 is an XM540-W270, the rest XM430-W350 [N·m].
 inline constexpr PerJoint<float> kStallTorque = {4.1f, 10.6f, 4.1f, 4.1f, 4.1f, 4.1f, 4.1f, 4.1f};
 
-// No-load speeds at 12 V: XM540-W270 30 rpm, XM430-W350 46 rpm [rad/s]. Used as the velocity
-// limit beyond which the controller reports a fault.
+// No-load speeds at 12 V: XM540-W270 30 rpm, XM430-W350 46 rpm [rad/s]: where the servo's
+// torque–speed line reaches zero, and the velocity limit beyond which the controller reports
+// a fault.
 inline constexpr float kXm540NoLoad_rad_s = 30.0f * 2.0f * 3.14159265f / 60.0f;
 inline constexpr float kXm430NoLoad_rad_s = 46.0f * 2.0f * 3.14159265f / 60.0f;
-inline constexpr PerJoint<float> kVelocityLimit_rad_s = {kXm430NoLoad_rad_s, kXm540NoLoad_rad_s, kXm430NoLoad_rad_s,
-                                                         kXm430NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s,
-                                                         kXm430NoLoad_rad_s, kXm430NoLoad_rad_s};
+inline constexpr PerJoint<float> kNoLoadSpeed_rad_s = {kXm430NoLoad_rad_s, kXm540NoLoad_rad_s, kXm430NoLoad_rad_s,
+                                                       kXm430NoLoad_rad_s, kXm430NoLoad_rad_s, kXm430NoLoad_rad_s,
+                                                       kXm430NoLoad_rad_s, kXm430NoLoad_rad_s};
+inline constexpr PerJoint<float> kVelocityLimit_rad_s = kNoLoadSpeed_rad_s;
 
 // Joint ranges of the URDF [rad]: ±157°, ±90°, ±157°, −159°…0°, ±157°, ±90°, ±167°, gripper −5°…90°.
 inline constexpr float kDeg = 3.14159265f / 180.0f;

@@ -35,7 +35,8 @@ class SilJointBus {
     for (int s = 0; s < steps; ++s) {
       const PerJoint<double> h =
           hand(world_.time(), world_.angles(ArmSide::leader), world_.velocities(ArmSide::leader));
-      world_.step(leader_.applied(), follower_.applied(), h);
+      world_.step(leader_.applied(world_.velocities(ArmSide::leader)),
+                  follower_.applied(world_.velocities(ArmSide::follower)), h);
     }
   }
 
