@@ -1,6 +1,7 @@
 // The firmware application in a test: modelled arms, RAM flash, a clock the test moves, and
-// a packet pipe in place of the link, with a host side that numbers requests as the tool
-// does. Everything the device replies is kept for inspection.
+// a packet pipe in place of the link (or serial_pipe.hpp's, through the serial framing), with
+// a host side that numbers requests as the tool does. Everything the device replies is kept
+// for inspection.
 #pragma once
 
 #include <memory>
@@ -29,9 +30,9 @@ struct Flash {
   Flash() { bytes.fill(0xFF); }
 };
 
-template <hal::NvStorage Storage = hal::RamFlash>
+template <hal::NvStorage Storage = hal::RamFlash, firmware::Transport Pipe = PacketPipe>
 struct DeviceRig {
-  using App = firmware::Application<hal::model::ModelJointBus, PacketPipe, Storage, ManualClock>;
+  using App = firmware::Application<hal::model::ModelJointBus, Pipe, Storage, ManualClock>;
 
   explicit DeviceRig(Storage& s)
       : storage(s),
@@ -102,7 +103,7 @@ struct DeviceRig {
 
   Storage& storage;
   ManualClock clock;
-  PacketPipe pipe;
+  Pipe pipe;
   hal::model::ModelJointBus bus;
   firmware::DeviceEngine engine;
   firmware::ModelStore<Storage, firmware::DeviceEngine> store;

@@ -1,10 +1,13 @@
 // The firmware application against modelled arms: uploads refused for each kind of damage
-// with the old model still active, mode entry rules, and SAFE on link loss.
+// with the old model still active, mode entry rules, SAFE on link loss, and the protocol's
+// promises (one reply per request, the replay rule, hello's versions, the chunk size), some of
+// them over the serial transport as a host meets them.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "device_rig.hpp"
+#include "serial_pipe.hpp"
 #include "test_blobs.hpp"
 
 namespace turner::testing {
@@ -248,6 +251,28 @@ TEST_F(Device, IdleHoldsTheArmsWithoutOverruns) {
   for (std::size_t j = 0; j < kJointCount; ++j) {
     EXPECT_NEAR(rig.bus.plant(hal::Arm::follower).theta()[j], DeviceRig<>::kStart[j], 0.02f) << "joint " << j + 1;
   }
+}
+
+// The device behind its serial transport: every packet framed and unframed as on the wire.
+class SerialDevice : public ::testing::Test {
+ protected:
+  SerialDevice() : storage(flash.bytes, kSectorBytes), rig(storage) {}
+
+  Flash flash;
+  hal::RamFlash storage;
+  DeviceRig<hal::RamFlash, SerialPipe> rig;
+};
+
+TEST_F(SerialDevice, PacketsTooLongForTheDeviceAreDroppedAndCounted) {
+  // Zeros cost COBS no extra bytes, so these frames fit the receiver's 2068-byte buffer and
+  // only their packets are too long: 2055 and 2063 bytes against the 2054 a packet may have.
+  // The 2064-byte one does not fit the buffer.
+  for (const std::size_t packet : {std::size_t{2055}, std::size_t{2063}, std::size_t{2064}}) {
+    std::vector<std::uint8_t> message(packet - 1, 0);
+    message[0] = static_cast<std::uint8_t>(wire::MessageType::upload_chunk);
+    EXPECT_TRUE(rig.request(message).empty()) << packet << " bytes: answered";
+  }
+  EXPECT_EQ(rig.status().link_errors, 3u) << "a packet too long went uncounted";
 }
 
 }  // namespace

@@ -31,10 +31,15 @@ class SerialTransport {
       }
       while (staged_at_ < staged_size_) {
         const wire::SerialFrameDecoder::Result r = decoder_.push(staged_[staged_at_++]);
-        if (!r.packet.empty() && r.packet.size() <= in.size()) {
-          std::memcpy(in.data(), r.packet.data(), r.packet.size());
-          return r.packet.size();
+        if (r.packet.empty()) continue;
+        // The frame buffer holds a few bytes more than the largest packet (COBS's overhead is
+        // not known before decoding): a packet that fits it but not in is too long all the same.
+        if (r.packet.size() > in.size()) {
+          ++too_long_;
+          continue;
         }
+        std::memcpy(in.data(), r.packet.data(), r.packet.size());
+        return r.packet.size();
       }
     }
   }
@@ -57,7 +62,7 @@ class SerialTransport {
     if (tx_at_ == tx_size_) tx_at_ = tx_size_ = 0;
   }
 
-  [[nodiscard]] std::uint32_t errors() const { return decoder_.counters().errors(); }
+  [[nodiscard]] std::uint32_t errors() const { return decoder_.counters().errors() + too_long_; }
   [[nodiscard]] std::uint16_t max_chunk() const { return wire::kSerialChunkBytes; }
 
  private:
@@ -80,6 +85,7 @@ class SerialTransport {
   Link& link_;
   std::uint8_t rx_frame_[kRxFrameBytes];
   wire::SerialFrameDecoder decoder_;
+  std::uint32_t too_long_ = 0;  // frames that decoded to a packet longer than the receiver takes
   std::uint8_t staged_[64];
   std::size_t staged_size_ = 0;
   std::size_t staged_at_ = 0;
