@@ -297,7 +297,8 @@ class Client:
                     self.telemetry.append(decode(p[1:]))
                 elif len(p) >= 2 and p[0] == packet[0]:
                     return p
-        raise TimeoutError(f"no reply to request {packet[1]:#04x} (sequence {packet[0]}) after {tries} tries")
+        kind = f"{packet[1]:#04x}" if len(packet) > 1 else "of a sequence number alone"
+        raise TimeoutError(f"no reply to request {kind} (sequence {packet[0]}) after {tries} tries")
 
     def request(self, message, timeout=0.2):
         self.sequence = (self.sequence + 1) % 256

@@ -29,6 +29,10 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
           .append(": update the firmware or the tool");
       break;
     case ErrorCode::malformed:
+      if (e.b == 0) {
+        t.append("the device got a packet with a sequence number and no message: send a message after it");
+        break;
+      }
       t.append("the device got a malformed message (type 0x").append_hex32(e.a).append(", ").append_uint(e.b);
       t.append(" bytes): the tool and firmware disagree on the protocol; update one of them");
       break;

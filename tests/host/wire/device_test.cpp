@@ -263,6 +263,16 @@ class SerialDevice : public ::testing::Test {
   DeviceRig<hal::RamFlash, SerialPipe> rig;
 };
 
+TEST_F(SerialDevice, APacketHoldingOnlyASequenceNumberIsAnsweredMalformed) {
+  const auto e = wire::decode_error(rig.request_as(7, {}));
+  ASSERT_TRUE(e) << "no reply to a packet of its sequence number alone";
+  EXPECT_EQ(e->code, wire::ErrorCode::malformed);
+  EXPECT_EQ(e->a, 0u);
+  EXPECT_EQ(e->b, 0u);
+  EXPECT_NE(text(*e).find("a sequence number and no message"), std::string::npos) << text(*e);
+  EXPECT_EQ(rig.status().link_errors, 0u) << "an intact frame is no link error";
+}
+
 TEST_F(SerialDevice, PacketsTooLongForTheDeviceAreDroppedAndCounted) {
   // Zeros cost COBS no extra bytes, so these frames fit the receiver's 2068-byte buffer and
   // only their packets are too long: 2055 and 2063 bytes against the 2054 a packet may have.

@@ -1,7 +1,7 @@
 // The messages of the device protocol, version 2 (2 added the joint fault and the bus cycle
-// to the status). Every request from the host gets exactly
-// one reply packet carrying the request's sequence number: its own reply type, ack, or
-// error. Telemetry flows from the device unasked (telemetry.hpp).
+// to the status). Every request packet from the host, one holding a sequence number alone
+// included, gets exactly one reply packet carrying the request's sequence number: its own
+// reply type, ack, or error. Telemetry flows from the device unasked (telemetry.hpp).
 //
 //   hello          oldest, newest version the host speaks      → hello_reply
 //   status         —                                          → status_reply

@@ -293,29 +293,39 @@ class Application {
     return std::nullopt;
   }
 
+  void send_reply(std::uint32_t now_ms) {
+    reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+  }
+
   void handle(std::span<const std::uint8_t> packet, std::uint32_t now_ms) {
-    if (packet.size() < 2) return;
+    if (packet.empty()) return;  // no sequence number to answer with
     const std::uint8_t sequence = packet[0];
     const std::span<const std::uint8_t> message = packet.subspan(1);
-    const auto type = static_cast<wire::MessageType>(message[0]);
     last_packet_tick_ = ticks_;
     // A repeated sequence number is the host resending after a lost reply: the request was
     // done once, so only the reply is sent again. hello starts a session and always runs.
-    if (type != wire::MessageType::hello && have_reply_ && sequence == last_sequence_) {
-      reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+    const bool hello = !message.empty() && message[0] == static_cast<std::uint8_t>(wire::MessageType::hello);
+    if (!hello && have_reply_ && sequence == last_sequence_) {
+      send_reply(now_ms);
       return;
     }
     last_sequence_ = sequence;
     have_reply_ = true;
     reply_[0] = sequence;
-    const std::span<std::uint8_t> out(reply_ + 1, sizeof reply_ - 1);
-    std::size_t n = 0;
-    std::optional<wire::DeviceError> error;
+    reply_size_ = 1 + answer(message, std::span<std::uint8_t>(reply_ + 1, sizeof reply_ - 1));
+    send_reply(now_ms);
+  }
+
+  // Carries out one request: the length of its reply, written to out.
+  std::size_t answer(std::span<const std::uint8_t> message, std::span<std::uint8_t> out) {
     const auto malformed = [&] {
-      return wire::DeviceError{wire::ErrorCode::malformed, static_cast<std::uint32_t>(message[0]),
+      return wire::DeviceError{wire::ErrorCode::malformed, message.empty() ? 0u : message[0],
                                static_cast<std::uint32_t>(message.size())};
     };
-    switch (type) {
+    if (message.empty()) return wire::encode(malformed(), out);
+    std::size_t n = 0;
+    std::optional<wire::DeviceError> error;
+    switch (static_cast<wire::MessageType>(message[0])) {
       case wire::MessageType::hello: {
         const auto m = wire::decode_hello(message);
         if (!m) {
@@ -338,7 +348,7 @@ class Application {
         n = message.size() == 1 ? wire::encode(status(), out) : 0;
         if (message.size() != 1) error = malformed();
         break;
-      case wire::MessageType::heartbeat: n = wire::encode_bare(wire::MessageType::ack, out); break;
+      case wire::MessageType::heartbeat: break;
       case wire::MessageType::set_mode: {
         const auto m = wire::decode_set_mode(message);
         error = m ? request_mode(*m) : malformed();
@@ -388,14 +398,10 @@ class Application {
         }
         if (!error) n = wire::encode(wire::CommitReply{store_.identity()}, out);
         break;
-      default:
-        error = wire::DeviceError{wire::ErrorCode::unknown_message, static_cast<std::uint32_t>(message[0])};
-        break;
+      default: error = wire::DeviceError{wire::ErrorCode::unknown_message, message[0]}; break;
     }
-    if (error) n = wire::encode(*error, out);
-    if (n == 0 && !error) n = wire::encode_bare(wire::MessageType::ack, out);
-    reply_size_ = n + 1;
-    reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+    if (error) return wire::encode(*error, out);
+    return n != 0 ? n : wire::encode_bare(wire::MessageType::ack, out);
   }
 
   Bus& bus_;
