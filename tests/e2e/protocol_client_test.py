@@ -293,6 +293,7 @@ def errors_and_replay(client):
     refused(client, bytes([0x07]), 1, 0x07)
     refused(client, bytes([pc.STATUS, 0]), 2, pc.STATUS, 2)
     refused(client, b"", 2, 0, 0)  # a packet of its sequence number alone
+    refused(client, bytes([pc.HEARTBEAT, 0]), 2, pc.HEARTBEAT, 2)
     refused(client, pc.set_task(0.0, 0.0, 0.0), 8, 2)
     refused(client, pc.set_mode(4), 2, pc.SET_MODE, 2)
 

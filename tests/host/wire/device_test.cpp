@@ -253,6 +253,16 @@ TEST_F(Device, IdleHoldsTheArmsWithoutOverruns) {
   }
 }
 
+TEST_F(Device, AHeartbeatOfAnotherLengthIsMalformed) {
+  const std::uint8_t longer[] = {static_cast<std::uint8_t>(wire::MessageType::heartbeat), 0};
+  const auto e = wire::decode_error(rig.request(longer));
+  ASSERT_TRUE(e) << "a 2-byte heartbeat was acknowledged";
+  EXPECT_EQ(e->code, wire::ErrorCode::malformed);
+  EXPECT_EQ(e->a, 0x06u);
+  EXPECT_EQ(e->b, 2u);
+  EXPECT_EQ(wire::message_type(rig.request(std::span<const std::uint8_t>(longer).first(1))), wire::MessageType::ack);
+}
+
 // The device behind its serial transport: every packet framed and unframed as on the wire.
 class SerialDevice : public ::testing::Test {
  protected:

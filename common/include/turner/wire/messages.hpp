@@ -8,7 +8,7 @@
 //   set_mode       mode                                       → ack | error
 //   set_task       x, y [m], T [s] (the commands of Sec. V-A)  → ack | error
 //   set_telemetry  decimation (0 off, n: every n-th tick)     → ack | error
-//   heartbeat      — (keeps the link alive in autonomous)     → ack
+//   heartbeat      — (keeps the link alive in autonomous)     → ack | error
 //   upload_begin   size, CRC-32 of the blob                   → chunk_ack(0) | error
 //   upload_chunk   offset, bytes                              → chunk_ack(next offset) | error
 //   upload_commit  — (check, commit, activate)                → commit_reply | error

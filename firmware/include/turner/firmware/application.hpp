@@ -348,7 +348,9 @@ class Application {
         n = message.size() == 1 ? wire::encode(status(), out) : 0;
         if (message.size() != 1) error = malformed();
         break;
-      case wire::MessageType::heartbeat: break;
+      case wire::MessageType::heartbeat:
+        if (message.size() != 1) error = malformed();
+        break;
       case wire::MessageType::set_mode: {
         const auto m = wire::decode_set_mode(message);
         error = m ? request_mode(*m) : malformed();
