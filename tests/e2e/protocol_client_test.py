@@ -307,6 +307,13 @@ def errors_and_replay(client):
     later = client.request(pc.status())
     check(later["ticks"] > pc.decode(first[1:])["ticks"], "a new status request was not run")
 
+    # Another message under the number just used is a new request, carried out.
+    check(pc.decode(client.exchange(bytes([client.sequence]) + pc.set_telemetry(250))[1:])["type"] == "ack",
+          "a set_telemetry under the status's number got the status reply")
+    check(client.request(pc.status())["decimation"] == 250, "a set_telemetry under a reused number was not run")
+    client.request(pc.set_telemetry(0))
+    client.collect(0.1)
+
 
 def main():
     work = tempfile.mkdtemp()

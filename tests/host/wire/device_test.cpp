@@ -253,6 +253,23 @@ TEST_F(Device, IdleHoldsTheArmsWithoutOverruns) {
   }
 }
 
+TEST_F(Device, AReusedSequenceNumberWithAnotherMessageIsCarriedOut) {
+  const std::uint8_t seq = ++rig.sequence;
+  const std::uint8_t status[] = {static_cast<std::uint8_t>(wire::MessageType::status)};
+  ASSERT_TRUE(wire::decode_status(rig.request_as(seq, status)));
+  std::array<std::uint8_t, 8> m{};
+  const std::size_t n = wire::encode_set_telemetry(250, m);
+  const auto reply = rig.request_as(seq, std::span<const std::uint8_t>(m.data(), n));
+  EXPECT_EQ(wire::message_type(reply), wire::MessageType::ack) << "the status reply again";
+  EXPECT_EQ(rig.status().decimation, 250) << "the set_telemetry was not carried out";
+
+  // The same message under the same number is a resend: answered from memory, not run again.
+  const std::uint8_t again = ++rig.sequence;
+  const auto first = rig.request_as(again, status);
+  rig.tick(3);
+  EXPECT_EQ(rig.request_as(again, status), first) << "a resent status was run again (its ticks moved on)";
+}
+
 TEST_F(Device, AHeartbeatOfAnotherLengthIsMalformed) {
   const std::uint8_t longer[] = {static_cast<std::uint8_t>(wire::MessageType::heartbeat), 0};
   const auto e = wire::decode_error(rig.request(longer));

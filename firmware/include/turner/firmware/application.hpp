@@ -18,6 +18,7 @@
 
 #include <cstring>
 
+#include "turner/codec/crc32.hpp"
 #include "turner/control/bilateral_controller.hpp"
 #include "turner/firmware/arm_laws.hpp"
 #include "turner/firmware/autonomous_policy.hpp"
@@ -301,15 +302,20 @@ class Application {
     if (packet.empty()) return;  // no sequence number to answer with
     const std::uint8_t sequence = packet[0];
     const std::span<const std::uint8_t> message = packet.subspan(1);
+    const std::uint32_t request_crc = codec::crc32(message);
     last_packet_tick_ = ticks_;
-    // A repeated sequence number is the host resending after a lost reply: the request was
-    // done once, so only the reply is sent again. hello starts a session and always runs.
+    // The same sequence number and message again is the host resending after a lost reply:
+    // the request was done once, so only the reply is sent again. A new message under a reused
+    // number is a new request. hello starts a session and always runs.
     const bool hello = !message.empty() && message[0] == static_cast<std::uint8_t>(wire::MessageType::hello);
-    if (!hello && have_reply_ && sequence == last_sequence_) {
+    if (!hello && have_reply_ && sequence == last_sequence_ && request_crc == last_request_crc_ &&
+        message.size() == last_request_bytes_) {
       send_reply(now_ms);
       return;
     }
     last_sequence_ = sequence;
+    last_request_crc_ = request_crc;
+    last_request_bytes_ = message.size();
     have_reply_ = true;
     reply_[0] = sequence;
     reply_size_ = 1 + answer(message, std::span<std::uint8_t>(reply_ + 1, sizeof reply_ - 1));
@@ -442,7 +448,11 @@ class Application {
   std::uint8_t rx_[wire::kMaxPacketBytes];
   std::uint8_t reply_[160];
   std::size_t reply_size_ = 0;
+  // The replay cache: the last request's number, the CRC-32 and length of its message, and its
+  // reply (reply_).
   std::uint8_t last_sequence_ = 0;
+  std::uint32_t last_request_crc_ = 0;
+  std::size_t last_request_bytes_ = 0;
   bool have_reply_ = false;
   bool reply_unsent_ = false;
 };
