@@ -37,7 +37,7 @@ ERROR_CODES = {1: "unknown_message", 2: "malformed", 3: "version_unsupported", 4
                6: "no_model", 7: "no_task", 8: "bad_task", 9: "not_idle", 10: "upload_too_large", 11: "no_upload",
                12: "chunk_out_of_order", 13: "chunk_beyond_end", 14: "upload_incomplete", 15: "transfer_crc",
                16: "blob_refused", 17: "wrong_shape", 18: "self_test_failed", 19: "storage_failed",
-               20: "bad_decimation"}
+               20: "bad_decimation", 21: "chunk_too_large"}
 BLOB_FIELDS = ["header", "alignment", "magic", "version", "total_bytes", "crc", "scheme", "layers", "units", "inputs",
                "outputs", "fed_back_outputs", "input_headroom", "test_steps", "test_tolerance", "normalisation",
                "cell_frac_bits", "gate_bias", "row_multiplier", "row_shift", "gate_weights", "output_scale",

@@ -129,6 +129,10 @@ def uploads(client, blob, max_chunk):
         client.request(pc.upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
     refused(client, pc.upload_commit(), 15, RESIDUE, 0x12345678)
 
+    client.request(pc.upload_begin(len(blob), zlib.crc32(blob)))
+    refused(client, pc.upload_chunk(0, blob[:2 * max_chunk]), 21, 2 * max_chunk, max_chunk)
+    check(client.request(pc.status())["upload_received"] == 0, "a refused chunk was written")
+
     active = client.upload(blob, max_chunk)["active"]
     check(active["present"] and active["confirmed"], f"the model is not active and confirmed: {active}")
     check((active["crc"], active["bytes"], active["layers"], active["units"]) == (stored, len(blob), 1, 8),

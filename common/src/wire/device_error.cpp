@@ -108,6 +108,10 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
     case ErrorCode::bad_decimation:
       t.append("telemetry decimation ").append_uint(e.a).append(" is not allowed: 0 (off) or 1 to 500");
       break;
+    case ErrorCode::chunk_too_large:
+      t.append("an upload chunk of ").append_uint(e.a).append(" bytes is larger than the ").append_uint(e.b);
+      t.append(" this link takes: send chunks of at most hello's max_chunk");
+      break;
     case ErrorCode::blob_refused: break;
   }
   const std::size_t n = t.view().size();

@@ -290,6 +290,31 @@ class SerialDevice : public ::testing::Test {
   DeviceRig<hal::RamFlash, SerialPipe> rig;
 };
 
+TEST_F(SerialDevice, AChunkLargerThanHelloAdvertisesIsRefused) {
+  const auto hello = wire::decode_hello_reply(rig.ask([](auto out) { return wire::encode(wire::Hello{}, out); }));
+  ASSERT_TRUE(hello);
+  ASSERT_EQ(hello->max_chunk, 1024);
+  const std::vector<std::uint8_t> blob = int8_model(1, 4, 23);
+  const std::span<const std::uint8_t> b(blob);
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+  ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); })));
+  const auto e = wire::decode_error(rig.ask([&](auto out) {
+    return wire::encode(wire::UploadChunk{0, b.first(2048)}, out);
+  }));
+  ASSERT_TRUE(e) << "a 2048-byte chunk was taken on a link that advertises 1024";
+  EXPECT_EQ(e->code, wire::ErrorCode::chunk_too_large);
+  EXPECT_EQ(e->a, 2048u);
+  EXPECT_EQ(e->b, 1024u);
+  EXPECT_NE(text(*e).find("2048 bytes is larger than the 1024 this link takes"), std::string::npos) << text(*e);
+  EXPECT_EQ(rig.status().upload_received, 0u) << "a refused chunk leaves the upload as it was";
+  for (std::size_t at = 0; at < blob.size(); at += 1024) {
+    const wire::UploadChunk c{static_cast<std::uint32_t>(at),
+                              b.subspan(at, std::min<std::size_t>(1024, blob.size() - at))};
+    ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(c, out); })));
+  }
+  EXPECT_FALSE(rig.commit());
+}
+
 TEST_F(SerialDevice, APacketHoldingOnlyASequenceNumberIsAnsweredMalformed) {
   const auto e = wire::decode_error(rig.request_as(7, {}));
   ASSERT_TRUE(e) << "no reply to a packet of its sequence number alone";

@@ -31,6 +31,7 @@ enum class ErrorCode : std::uint8_t {
   self_test_failed = 18,    // a, b = max error and tolerance as float bits
   storage_failed = 19,      // a = the offset
   bad_decimation = 20,      // a = the value
+  chunk_too_large = 21,     // a = the chunk's bytes, b = the largest this link takes (hello's max_chunk)
 };
 
 struct DeviceError {

@@ -390,7 +390,15 @@ class Application {
       }
       case wire::MessageType::upload_chunk: {
         const auto c = wire::decode_upload_chunk(message);
-        error = c ? store_.write(c->offset, c->bytes) : malformed();
+        if (!c) {
+          error = malformed();
+        } else if (c->bytes.size() > link_.max_chunk()) {
+          // What hello promised, on every link: the serial receiver has room for a CAN chunk.
+          error = wire::DeviceError{wire::ErrorCode::chunk_too_large, static_cast<std::uint32_t>(c->bytes.size()),
+                                    link_.max_chunk()};
+        } else {
+          error = store_.write(c->offset, c->bytes);
+        }
         if (!error) n = wire::encode_chunk_ack(c->offset + static_cast<std::uint32_t>(c->bytes.size()), out);
         break;
       }
