@@ -64,6 +64,7 @@ ERROR_FIELDS = [(1, "B", "code"), (2, "I", "a"), (6, "I", "b"), (10, "B", "blob_
                 (12, "I", "blob_layer"), (16, "I", "blob_index"), (20, "i", "blob_found"), (24, "i", "blob_expected"),
                 (28, "i", "blob_lower")]
 LENGTHS = {HELLO_REPLY: 13, STATUS_REPLY: 85, ACK: 1, CHUNK_ACK: 5, COMMIT_REPLY: 23, ERROR: 32}
+PROTOCOL_VERSION = 2
 
 THETA_UNIT, OMEGA_UNIT, TAU_UNIT = 1e-4, 1e-3, 1e-3
 NOT_FINITE = -32768
@@ -170,7 +171,7 @@ class Link:
 
 
 # Requests (the message, without the sequence byte).
-def hello(oldest=2, newest=2):
+def hello(oldest=PROTOCOL_VERSION, newest=PROTOCOL_VERSION):
     return struct.pack("<BBB", HELLO, oldest, newest)
 
 

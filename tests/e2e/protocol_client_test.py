@@ -329,8 +329,10 @@ def main():
 
         client = pc.Client(pc.Link(port))
         hello = client.request(pc.hello())
-        check(client.request(pc.hello(1, 5))["version"] == 2, "hello 1..5 did not choose version 2")
-        refused(client, pc.hello(3, 5), 3, 5, 2)
+        version = pc.PROTOCOL_VERSION
+        check(client.request(pc.hello(1, 5))["version"] == version, f"hello 1..5 did not choose version {version}")
+        refused(client, pc.hello(version + 1, 5), 3, version + 1, version)  # the tool is newer
+        refused(client, pc.hello(1, version - 1), 3, version - 1, version)  # the tool is older
         s = client.request(pc.status())
         check((s["decimation"], s["telemetry_sent"]) == (0, 0), f"telemetry not off at start: {s}")
         check(client.collect(0.2) == [], "telemetry arrived before it was turned on")

@@ -37,8 +37,15 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
       t.append(" bytes): the tool and firmware disagree on the protocol; update one of them");
       break;
     case ErrorCode::version_unsupported:
-      t.append("protocol version mismatch (tool up to ").append_uint(e.a).append(", device from ").append_uint(e.b);
-      t.append("): update the tool");
+      // The device names the two ends of the gap: the host's newest and its own oldest when the
+      // host is the older one, the host's oldest and its own newest when the device is.
+      if (e.a < e.b) {
+        t.append("protocol version mismatch (tool up to ").append_uint(e.a).append(", device from ").append_uint(e.b);
+        t.append("): update the tool");
+      } else {
+        t.append("protocol version mismatch (tool from ").append_uint(e.a).append(", device up to ").append_uint(e.b);
+        t.append("): update the firmware");
+      }
       break;
     case ErrorCode::mode_refused:
       t.append("cannot go from ").append(mode_of(e.a)).append(" to ").append(mode_of(e.b));

@@ -280,6 +280,35 @@ TEST_F(Device, AHeartbeatOfAnotherLengthIsMalformed) {
   EXPECT_EQ(wire::message_type(rig.request(std::span<const std::uint8_t>(longer).first(1))), wire::MessageType::ack);
 }
 
+TEST_F(Device, HelloPicksTheNewestCommonVersionAndARefusalSaysWhichSideToUpdate) {
+  constexpr int oldest = wire::kOldestProtocolVersion;
+  constexpr int newest = wire::kProtocolVersion;
+  const auto hello = [&](int from, int to) {
+    const wire::Hello h{static_cast<std::uint8_t>(from), static_cast<std::uint8_t>(to)};
+    return rig.ask([&](auto out) { return wire::encode(h, out); });
+  };
+  for (const auto& [from, to] : {std::pair{oldest - 1, newest}, std::pair{oldest, newest + 6}}) {
+    const auto r = wire::decode_hello_reply(hello(from, to));
+    ASSERT_TRUE(r) << "hello " << from << ".." << to << " refused";
+    EXPECT_EQ(r->version, newest);
+  }
+  // A tool older than the device: its newest and the device's oldest.
+  auto e = wire::decode_error(hello(oldest - 2, oldest - 1));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::version_unsupported);
+  EXPECT_EQ(e->a, static_cast<std::uint32_t>(oldest - 1));
+  EXPECT_EQ(e->b, static_cast<std::uint32_t>(oldest));
+  EXPECT_NE(text(*e).find("): update the tool"), std::string::npos) << text(*e);
+  // A tool newer than the device: its oldest and the device's newest.
+  e = wire::decode_error(hello(newest + 1, newest + 2));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->code, wire::ErrorCode::version_unsupported);
+  EXPECT_EQ(e->a, static_cast<std::uint32_t>(newest + 1));
+  EXPECT_EQ(e->b, static_cast<std::uint32_t>(newest));
+  const std::string said = "tool from " + std::to_string(newest + 1) + ", device up to " + std::to_string(newest);
+  EXPECT_NE(text(*e).find(said + "): update the firmware"), std::string::npos) << text(*e);
+}
+
 // The device behind its serial transport: every packet framed and unframed as on the wire.
 class SerialDevice : public ::testing::Test {
  protected:

@@ -59,6 +59,16 @@ TEST(Messages, ErrorsCarryTheBlobParsersFinding) {
   EXPECT_NE(std::string(text.data()).find("CRC-32"), std::string::npos) << text.data();
 }
 
+TEST(Messages, AVersionRefusalFromAnOlderDeviceAsksForAFirmwareUpdate) {
+  // What a version 2 device answers this tool's hello (3..3): the host's newest and its own oldest.
+  std::array<char, 256> text{};
+  describe(DeviceError{ErrorCode::version_unsupported, 3, 2}, text);
+  EXPECT_NE(std::string(text.data()).find("device up to 2): update the firmware"), std::string::npos) << text.data();
+  describe(DeviceError{ErrorCode::version_unsupported, 2, 3}, text);
+  EXPECT_NE(std::string(text.data()).find("tool up to 2, device from 3): update the tool"), std::string::npos)
+      << text.data();
+}
+
 TEST(Messages, ChunkCarriesItsBytes) {
   const std::array<std::uint8_t, 5> data = {1, 0, 2, 0, 3};
   std::array<std::uint8_t, 64> buf{};

@@ -13,7 +13,7 @@ namespace turner::wire {
 enum class ErrorCode : std::uint8_t {
   unknown_message = 1,      // a = the type
   malformed = 2,            // a = the type, b = the length (0, 0: a sequence number alone)
-  version_unsupported = 3,  // a = the host's newest, b = the device's oldest
+  version_unsupported = 3,  // a, b = the host's and the device's nearest versions (a < b: the host's is older)
   mode_refused = 4,         // a = the current mode, b = the requested mode
   safe_latched = 5,         // a = the safe reason
   no_model = 6,             // autonomous needs a confirmed model

@@ -336,8 +336,10 @@ class Application {
         const auto m = wire::decode_hello(message);
         if (!m) {
           error = malformed();
-        } else if (m->newest < wire::kOldestProtocolVersion || m->oldest > wire::kProtocolVersion) {
+        } else if (m->newest < wire::kOldestProtocolVersion) {
           error = wire::DeviceError{wire::ErrorCode::version_unsupported, m->newest, wire::kOldestProtocolVersion};
+        } else if (m->oldest > wire::kProtocolVersion) {
+          error = wire::DeviceError{wire::ErrorCode::version_unsupported, m->oldest, wire::kProtocolVersion};
         } else {
           wire::HelloReply r;
           r.version = m->newest < wire::kProtocolVersion ? m->newest : wire::kProtocolVersion;
