@@ -59,12 +59,13 @@ STATUS_FIELDS = [(1, "B", "mode"), (2, "B", "safe_reason"), (25, "B", "task_set"
                  (30, "f", "task_y_m"), (34, "f", "task_T_s"), (38, "I", "ticks"), (42, "I", "overruns"),
                  (46, "I", "worst_tick_us"), (50, "H", "decimation"), (52, "I", "telemetry_sent"),
                  (56, "I", "telemetry_dropped"), (60, "I", "link_errors"), (64, "I", "upload_received"),
-                 (68, "I", "rollbacks"), (77, "I", "bus_cycle_us"), (81, "I", "bus_cycle_mean_us")]
+                 (68, "I", "rollbacks"), (77, "I", "bus_cycle_us"), (81, "I", "bus_cycle_mean_us"),
+                 (85, "I", "replies_dropped")]
 ERROR_FIELDS = [(1, "B", "code"), (2, "I", "a"), (6, "I", "b"), (10, "B", "blob_field"), (11, "B", "blob_problem"),
                 (12, "I", "blob_layer"), (16, "I", "blob_index"), (20, "i", "blob_found"), (24, "i", "blob_expected"),
                 (28, "i", "blob_lower")]
-LENGTHS = {HELLO_REPLY: 13, STATUS_REPLY: 85, ACK: 1, CHUNK_ACK: 5, COMMIT_REPLY: 23, ERROR: 32}
-PROTOCOL_VERSION = 2
+LENGTHS = {HELLO_REPLY: 13, STATUS_REPLY: 89, ACK: 1, CHUNK_ACK: 5, COMMIT_REPLY: 23, ERROR: 32}
+PROTOCOL_VERSION = 3
 
 THETA_UNIT, OMEGA_UNIT, TAU_UNIT = 1e-4, 1e-3, 1e-3
 NOT_FINITE = -32768

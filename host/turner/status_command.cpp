@@ -31,7 +31,8 @@ void show(const link::LinkOptions& options) {
              st.decimation == 0 ? std::string("off")
                                 : fmt::format("every {} tick(s), {} Hz", st.decimation, 500.0 / st.decimation),
              st.telemetry_sent, st.telemetry_dropped);
-  fmt::print("link       {} damaged or malformed frames received by the device\n", st.link_errors);
+  fmt::print("link       {} damaged or malformed frames received by the device, {} replies dropped for want of room\n",
+             st.link_errors, st.replies_dropped);
   if (st.bus_cycle_us > 0) {
     fmt::print("joint bus  cycle mean {} us, worst {} us (Sync Read out to the last status in) of the 2000 us period\n",
                st.bus_cycle_mean_us, st.bus_cycle_us);

@@ -143,8 +143,8 @@ def uploads(client, blob, max_chunk):
 
 def compare_status(hello, before, printed, after):
     """The decoded fields against `turner status` (printed), read between before and after."""
-    check(printed["device"].startswith("SIL (host process), protocol 2,") and hello["kind"] == 1 and
-          hello["version"] == 2, f"device: {printed['device']} vs {hello}")
+    check(printed["device"].startswith(f"SIL (host process), protocol {pc.PROTOCOL_VERSION},") and
+          hello["kind"] == 1 and hello["version"] == pc.PROTOCOL_VERSION, f"device: {printed['device']} vs {hello}")
     capacity = re.match(r"models up to (\d+) x (\d+), (\d+) bytes a slot; upload chunks of (\d+) bytes",
                         printed["capacity"])
     check(capacity and [int(g) for g in capacity.groups()] ==
@@ -165,11 +165,12 @@ def compare_status(hello, before, printed, after):
               f"joint fault {s['joint_fault']} / {printed}")
     loop = re.match(r"(\d+) ticks of 2 ms, (\d+) overruns, worst tick (\d+) us", printed["loop"])
     telemetry = re.match(r"every (\d+) tick\(s\), [0-9.]+ Hz, (\d+) samples sent, (\d+) dropped", printed["telemetry"])
-    link = re.match(r"(\d+) damaged", printed["link"])
+    link = re.match(r"(\d+) damaged or malformed frames received by the device, (\d+) replies dropped",
+                    printed["link"])
     check(loop and telemetry and link, f"unexpected status text {printed}")
     check(before["decimation"] == after["decimation"] == int(telemetry.group(1)), f"telemetry: {printed['telemetry']}")
     counts = [("ticks", loop, 1), ("overruns", loop, 2), ("worst_tick_us", loop, 3), ("telemetry_sent", telemetry, 2),
-              ("telemetry_dropped", telemetry, 3), ("link_errors", link, 1)]
+              ("telemetry_dropped", telemetry, 3), ("link_errors", link, 1), ("replies_dropped", link, 2)]
     for name, match, group in counts:
         check(before[name] <= int(match.group(group)) <= after[name],
               f"{name}: turner printed {match.group(group)}, decoded {before[name]} before and {after[name]} after")
@@ -192,6 +193,36 @@ def overflow(client):
         "telemetry_dropped"]
     check(dropped > 0 and gaps == dropped and len(samples) == sent,
           f"{len(samples)} samples with {gaps} missing; the device sent {sent} and dropped {dropped}")
+
+
+def unread_replies(client):
+    """Requests while nobody reads: each is carried out, and each reply reaches the host or is
+    counted as dropped. The device's buffer is full only once the pseudo-terminal's is, and the
+    requests must be read before the host reads again, which a busy machine may take longer to
+    reach: tried with longer waits until replies are dropped."""
+    for wait in (3.0, 6.0, 12.0):
+        before = client.request(pc.status())
+        client.request(pc.set_telemetry(1))
+        time.sleep(wait)  # as in overflow(): the pseudo-terminal and the device's buffer fill
+        sent = []
+        for message in [pc.status()] * 8 + [pc.set_telemetry(0)]:
+            client.sequence = (client.sequence + 1) % 256
+            sent.append(client.sequence)
+            client.link.send(bytes([client.sequence]) + message)
+        time.sleep(wait / 6)  # the device reads them while nobody reads its replies
+        answered = set()
+        while (p := client.link.receive(0.3)) is not None:
+            if len(p) >= 2 and p[1] != pc.TELEMETRY and p[0] in sent:
+                answered.add(p[0])
+        after = client.request(pc.status())
+        dropped = after["replies_dropped"] - before["replies_dropped"]
+        check(after["decimation"] == 0, "the set_telemetry sent while nobody read was not carried out")
+        check(len(answered) + dropped == len(sent),
+              f"{len(answered)} of {len(sent)} replies arrived, {dropped} counted as dropped")
+        if dropped > 0:
+            return
+    raise AssertionError(f"no reply dropped after {wait} s of telemetry nobody read: "
+                         f"{after['telemetry_dropped'] - before['telemetry_dropped']} samples dropped")
 
 
 def dynamixel(work):
@@ -341,6 +372,7 @@ def main():
         telemetry_and_modes(client)
         errors_and_replay(client)
         overflow(client)
+        unread_replies(client)
 
         # What `turner status` is compared with: two damaged frames (too short, bad CRC), an upload
         # in progress, telemetry on.

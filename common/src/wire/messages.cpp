@@ -79,7 +79,8 @@ std::size_t encode(const Status& m, std::span<std::uint8_t> out) {
       .u8(f.servo_id)
       .u8(f.code)
       .u32(m.bus_cycle_us)
-      .u32(m.bus_cycle_mean_us);
+      .u32(m.bus_cycle_mean_us)
+      .u32(m.replies_dropped);
   return finish(w);
 }
 
@@ -194,6 +195,7 @@ std::optional<Status> decode_status(std::span<const std::uint8_t> message) {
   m.joint_fault.code = r->u8();
   m.bus_cycle_us = r->u32();
   m.bus_cycle_mean_us = r->u32();
+  m.replies_dropped = r->u32();
   if (!r->exhausted() || !valid_mode(mode) || fault_kind > static_cast<std::uint8_t>(JointFaultKind::setup_refused)) {
     return std::nullopt;
   }

@@ -366,5 +366,28 @@ TEST_F(SerialDevice, PacketsTooLongForTheDeviceAreDroppedAndCounted) {
   EXPECT_EQ(rig.status().link_errors, 3u) << "a packet too long went uncounted";
 }
 
+TEST_F(SerialDevice, RequestsAreCarriedOutWhileTheHostDoesNotReadAndLostRepliesCounted) {
+  ASSERT_FALSE(wire::decode_error(rig.ask([](auto out) { return wire::encode_set_telemetry(1, out); })));
+  rig.pipe.line.host_reads = false;
+  rig.tick(100);  // telemetry fills the transmit buffer, all but what is kept for replies
+  constexpr std::size_t kStatusRequests = 5;
+  for (std::size_t k = 0; k < kStatusRequests; ++k) {
+    rig.ask([](auto out) { return wire::encode_bare(wire::MessageType::status, out); });
+  }
+  rig.ask([](auto out) { return wire::encode_set_telemetry(0, out); });
+  EXPECT_EQ(rig.app->status().decimation, 0) << "a request waited for the host to read";
+
+  rig.pipe.line.host_reads = true;
+  rig.tick();
+  const std::size_t answered = rig.pipe.to_host.size();
+  rig.pipe.to_host.clear();
+  const wire::Status s = rig.status();
+  EXPECT_GT(s.telemetry_dropped, 0u);
+  EXPECT_GT(s.replies_dropped, 0u);
+  EXPECT_EQ(answered + s.replies_dropped, kStatusRequests + 1) << "every reply arrives or is counted";
+  std::printf("%zu of %zu replies reached a host that did not read, %u dropped and counted\n", answered,
+              kStatusRequests + 1, s.replies_dropped);
+}
+
 }  // namespace
 }  // namespace turner::testing

@@ -26,9 +26,10 @@ TEST(Messages, StatusRoundTrips) {
   s.joint_fault = {JointFaultKind::hardware_error, 1, 2, 3, 0x20};
   s.bus_cycle_us = 812;
   s.bus_cycle_mean_us = 640;
+  s.replies_dropped = 4;
   std::array<std::uint8_t, 128> buf{};
   const std::size_t n = encode(s, buf);
-  ASSERT_GT(n, 0u);
+  ASSERT_EQ(n, 89u) << "version 3's status reply";
   const auto d = decode_status(std::span<const std::uint8_t>(buf.data(), n));
   ASSERT_TRUE(d);
   EXPECT_EQ(d->mode, Mode::autonomous);
@@ -41,9 +42,11 @@ TEST(Messages, StatusRoundTrips) {
   EXPECT_EQ(d->joint_fault.code, 0x20);
   EXPECT_EQ(d->bus_cycle_us, 812u);
   EXPECT_EQ(d->bus_cycle_mean_us, 640u);
-  buf[n - 13] = 200;  // a fault kind no version knows
+  EXPECT_EQ(d->replies_dropped, 4u);
+  EXPECT_EQ(buf[85], 4) << "replies_dropped follows the bus cycle, at offset 85";
+  buf[72] = 200;  // a fault kind no version knows
   EXPECT_FALSE(decode_status(std::span<const std::uint8_t>(buf.data(), n))) << "an unknown fault kind is refused";
-  buf[n - 13] = static_cast<std::uint8_t>(JointFaultKind::hardware_error);
+  buf[72] = static_cast<std::uint8_t>(JointFaultKind::hardware_error);
   EXPECT_FALSE(decode_status(std::span<const std::uint8_t>(buf.data(), n - 1))) << "a short message is refused";
 }
 

@@ -1,7 +1,8 @@
-// The messages of the device protocol, version 2 (2 added the joint fault and the bus cycle
-// to the status). Every request packet from the host, one holding a sequence number alone
-// included, gets exactly one reply packet carrying the request's sequence number: its own
-// reply type, ack, or error. Telemetry flows from the device unasked (telemetry.hpp).
+// The messages of the device protocol, version 3 (2 added the joint fault and the bus cycle
+// to the status, 3 the replies dropped). Every request packet from the host, one holding a
+// sequence number alone included, gets exactly one reply packet carrying the request's
+// sequence number: its own reply type, ack, or error. Telemetry flows from the device unasked
+// (telemetry.hpp).
 //
 //   hello          oldest, newest version the host speaks      → hello_reply
 //   status         —                                          → status_reply
@@ -101,6 +102,7 @@ struct Status {
   JointFault joint_fault;               // the servo fault behind SAFE, or the current one
   std::uint32_t bus_cycle_us = 0;       // the joint bus's worst cycle; 0 for buses without one
   std::uint32_t bus_cycle_mean_us = 0;  // and its mean
+  std::uint32_t replies_dropped = 0;    // replies the link had no room for before the next request
 };
 
 struct UploadBegin {

@@ -10,10 +10,11 @@
 namespace turner::wire {
 
 // A host offers a range in hello and the device picks the highest both know, or refuses with
-// version_unsupported. Version 2 grew the status reply (joint fault, bus cycle); a version 1
-// status no longer decodes, so 1 is not offered any more.
-inline constexpr std::uint8_t kProtocolVersion = 2;
-inline constexpr std::uint8_t kOldestProtocolVersion = 2;
+// version_unsupported. Version 2 grew the status reply (joint fault, bus cycle), version 3 grew
+// it again (replies dropped). An older status no longer decodes, so older versions are not
+// offered any more.
+inline constexpr std::uint8_t kProtocolVersion = 3;
+inline constexpr std::uint8_t kOldestProtocolVersion = 3;
 
 // Upload chunks: 1 KiB on serial (a frame error costs one resend of 1 KiB), 2 KiB on CAN
 // (ISO-TP's 12-bit length allows 4095; 2 KiB keeps a lost PDU cheap at 87 % efficiency).

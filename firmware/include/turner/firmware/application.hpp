@@ -68,10 +68,13 @@ class Application {
     return true;
   }
 
+  // Requests are read whether or not the last reply has gone out, so that a host that does not
+  // read cannot hold up a command (SAFE among them); a reply still waiting for room when the
+  // next request is answered is dropped and counted, and the host's resend gets it again.
   void poll() {
     const std::uint32_t now_ms = clock_.periods() * kPeriod_ms;
-    if (reply_unsent_ && link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms)) reply_unsent_ = false;
-    while (!reply_unsent_) {
+    if (reply_unsent_) send_reply(now_ms);
+    for (;;) {
       const std::size_t n = link_.receive(rx_, now_ms);
       if (n == 0) break;
       handle(std::span<const std::uint8_t>(rx_, n), now_ms);
@@ -122,6 +125,7 @@ class Application {
       s.bus_cycle_us = bus_.worst_cycle_us();
       s.bus_cycle_mean_us = bus_.mean_cycle_us();
     }
+    s.replies_dropped = replies_dropped_;
     return s;
   }
 
@@ -313,6 +317,7 @@ class Application {
       send_reply(now_ms);
       return;
     }
+    if (reply_unsent_) ++replies_dropped_;
     last_sequence_ = sequence;
     last_request_crc_ = request_crc;
     last_request_bytes_ = message.size();
@@ -454,6 +459,7 @@ class Application {
   std::uint16_t telemetry_sequence_ = 0;
   std::uint32_t telemetry_sent_ = 0;
   std::uint32_t telemetry_dropped_ = 0;
+  std::uint32_t replies_dropped_ = 0;
 
   std::uint8_t rx_[wire::kMaxPacketBytes];
   std::uint8_t reply_[160];
