@@ -196,6 +196,11 @@ def heartbeat():
     return bytes([HEARTBEAT])
 
 
+def upload_crc(blob):
+    """What upload_begin announces: the blob's own CRC, the CRC-32 of its bytes before the last 4."""
+    return zlib.crc32(blob[:-4])
+
+
 def upload_begin(size, crc):
     return struct.pack("<BII", UPLOAD_BEGIN, size, crc)
 
@@ -319,7 +324,7 @@ class Client:
         return samples
 
     def upload(self, blob, max_chunk):
-        self.request(upload_begin(len(blob), zlib.crc32(blob)))
+        self.request(upload_begin(len(blob), upload_crc(blob)))
         for at in range(0, len(blob), max_chunk):
             ack = self.request(upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
             if ack["next_offset"] != at + len(blob[at:at + max_chunk]):

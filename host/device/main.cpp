@@ -54,7 +54,7 @@ void preload(hal::sil::FileFlash& flash, const std::string& path) {
     wire::describe(*e, text);
     throw std::runtime_error("cannot preload " + path + ": " + text.data());
   };
-  report(slots.begin(static_cast<std::uint32_t>(blob.size()), codec::crc32(blob), choice.active));
+  report(slots.begin(static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob), choice.active));
   for (std::size_t at = 0; at < blob.size(); at += 4096) {
     report(slots.write(static_cast<std::uint32_t>(at),
                        std::span<const std::uint8_t>(blob).subspan(at, std::min<std::size_t>(4096, blob.size() - at))));

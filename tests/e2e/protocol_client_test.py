@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """tools/protocol_client.py, the client written from docs/protocol.md alone, against turner-device
-on pseudo-terminals. With the model plant: hello and its version range; uploads (the residue
-CRC, a wrong announced CRC, two refused blobs whose error tails are checked field by field);
-telemetry off at start, then decoded in idle (the rest pose), autonomous and teleop (the
-leader's block) and SAFE; the mode rules and their errors; the replay rule; dropped telemetry
-as gaps; and the status field by field against what `turner status` prints for the same device,
-the model identity after the flags byte included. On Dynamixel buses (`turner servo-emulator`):
-the bus cycle, and a servo's fault with its arm, joint, ID and bits.
+on pseudo-terminals. With the model plant: hello and its version range, refusals of ranges
+below and above; uploads (the blob's own CRC announced, the whole file's residue and a wrong
+CRC refused, a chunk above max_chunk refused, two refused blobs whose error tails are checked
+field by field); telemetry off at start, then decoded in idle (the rest pose), autonomous and
+teleop (the leader's block) and SAFE; the mode rules and their errors; a packet of its sequence
+number alone, a heartbeat too long; the replay rule, a new message under a reused number
+included; dropped telemetry as gaps; requests carried out while the host does not read, every
+reply arriving or counted; and the status field by field against what `turner status` prints
+for the same device, the model identity after the flags byte included. On Dynamixel buses
+(`turner servo-emulator`): the bus cycle, and a servo's fault with its arm, joint, ID and bits.
 
     protocol_client_test.py TURNER TURNER_DEVICE PROTOCOL_CLIENT
 """
@@ -89,12 +92,13 @@ def turner_status(port):
 
 
 def uploads(client, blob, max_chunk):
-    """A damaged blob, a wrong announced CRC, then the intact blob."""
+    """A damaged blob, wrong announced CRCs, a chunk too large, then the intact blob."""
     check(zlib.crc32(blob) == RESIDUE, f"the CRC over the whole blob is {zlib.crc32(blob):08x}, not the residue")
     damaged = bytearray(blob)
     damaged[300] ^= 0x55
     damaged = bytes(damaged)
     stored = struct.unpack("<I", blob[-4:])[0]
+    check(pc.upload_crc(blob) == stored, f"the blob's own CRC {pc.upload_crc(blob):08x} is not its last 4 bytes")
     try:
         client.upload(damaged, max_chunk)
         raise AssertionError("a damaged blob was committed")
@@ -124,12 +128,14 @@ def uploads(client, blob, max_chunk):
                 err["blob_found"], err["blob_expected"], err["blob_lower"])
         check(tail == ("gate_bias", "out_of_range", 1, 3, 1 << 25, 1 << 24, -(1 << 24)), f"bias out of range: {err}")
 
-    client.request(pc.upload_begin(len(blob), 0x12345678))
-    for at in range(0, len(blob), max_chunk):
-        client.request(pc.upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
-    refused(client, pc.upload_commit(), 15, RESIDUE, 0x12345678)
+    # The whole file's CRC is the residue, the same for every intact blob: it names no model.
+    for announced in (0x12345678, RESIDUE):
+        client.request(pc.upload_begin(len(blob), announced))
+        for at in range(0, len(blob), max_chunk):
+            client.request(pc.upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
+        refused(client, pc.upload_commit(), 15, stored, announced)
 
-    client.request(pc.upload_begin(len(blob), zlib.crc32(blob)))
+    client.request(pc.upload_begin(len(blob), pc.upload_crc(blob)))
     refused(client, pc.upload_chunk(0, blob[:2 * max_chunk]), 21, 2 * max_chunk, max_chunk)
     check(client.request(pc.status())["upload_received"] == 0, "a refused chunk was written")
 
@@ -380,7 +386,7 @@ def main():
         damaged = bytearray(pc.frame(bytes([0x01, pc.STATUS])))
         damaged[-2] ^= 0x01
         os.write(client.link.fd, bytes(damaged))
-        client.request(pc.upload_begin(len(blob), zlib.crc32(blob)))
+        client.request(pc.upload_begin(len(blob), pc.upload_crc(blob)))
         client.request(pc.upload_chunk(0, blob[:hello["max_chunk"]]))
         client.request(pc.set_telemetry(250))
         before = client.request(pc.status())

@@ -1,5 +1,6 @@
 #include "turner/wire/messages.hpp"
 
+#include "turner/codec/crc32.hpp"
 #include "turner/wire/byte_io.hpp"
 
 namespace turner::wire {
@@ -82,6 +83,10 @@ std::size_t encode(const Status& m, std::span<std::uint8_t> out) {
       .u32(m.bus_cycle_mean_us)
       .u32(m.replies_dropped);
   return finish(w);
+}
+
+std::uint32_t upload_crc(std::span<const std::uint8_t> blob) {
+  return codec::crc32(blob.first(blob.size() > kBlobCrcBytes ? blob.size() - kBlobCrcBytes : 0));
 }
 
 std::size_t encode(const UploadBegin& m, std::span<std::uint8_t> out) {

@@ -3,8 +3,6 @@
 #include <array>
 #include <random>
 
-#include "turner/codec/crc32.hpp"
-
 namespace turner::link {
 namespace {
 
@@ -99,7 +97,7 @@ FlashReport DeviceClient::flash(std::span<const std::uint8_t> blob,
   const WireCounters before = transport_.counters();
   const int resends_before = resends_;
   const auto started = std::chrono::steady_clock::now();
-  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob)};
   ask("the upload", [&](auto out) { return wire::encode(begin, out); });
   for (std::size_t at = 0; at < blob.size(); at += chunk) {
     const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "turner/codec/crc32.hpp"
 #include "turner/firmware/application.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/hal/sil/packet_pipe.hpp"
@@ -87,7 +86,7 @@ class Device final : public AutonomousDevice::Parts {
 
   wire::ModelIdentity flash(std::span<const std::uint8_t> blob) override {
     boot();
-    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob)};
     expect_ok(ask([&](auto out) { return wire::encode(begin, out); }), "upload_begin");
     const std::size_t chunk = pipe_.max_chunk();
     for (std::size_t at = 0; at < blob.size(); at += chunk) {

@@ -88,7 +88,7 @@ struct DeviceRig {
 
   // The whole upload in chunks; the first error the device answers, or nothing.
   std::optional<wire::DeviceError> flash(std::span<const std::uint8_t> blob, std::size_t chunk = 1024) {
-    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob)};
     if (auto e = wire::decode_error(ask([&](auto out) { return wire::encode(begin, out); }))) return e;
     for (std::size_t at = 0; at < blob.size(); at += chunk) {
       const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};

@@ -68,7 +68,7 @@ TEST_F(Device, EveryByteOfAnUploadCorruptedInTurnIsRefusedWithTheOldModelKept) {
 
 TEST_F(Device, DamageInTransitIsCaughtByTheTransferCrc) {
   const std::vector<std::uint8_t> next = int8_model(1, 4, 13);
-  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), wire::upload_crc(next)};
   ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); })));
   std::vector<std::uint8_t> damaged = next;
   damaged[100] ^= 1;
@@ -81,13 +81,15 @@ TEST_F(Device, DamageInTransitIsCaughtByTheTransferCrc) {
   const auto e = rig.commit();
   ASSERT_TRUE(e);
   EXPECT_EQ(e->code, wire::ErrorCode::transfer_crc) << text(*e);
+  EXPECT_EQ(e->a, wire::upload_crc(damaged)) << "a: the CRC of what arrived";
+  EXPECT_EQ(e->b, begin.crc) << "b: the CRC announced";
   expect_old_model_active();
 }
 
 TEST_F(Device, TruncatedUploadsAreRefused) {
   const std::vector<std::uint8_t> next = int8_model(1, 4, 14);
   // Stopped early: committed before the last chunk.
-  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), wire::upload_crc(next)};
   rig.ask([&](auto out) { return wire::encode(begin, out); });
   const wire::UploadChunk c{0, std::span<const std::uint8_t>(next).first(1024)};
   rig.ask([&](auto out) { return wire::encode(c, out); });
@@ -107,7 +109,7 @@ TEST_F(Device, TruncatedUploadsAreRefused) {
 TEST_F(Device, DuplicatedPacketsAreAnsweredOnceAndReorderedChunksRefused) {
   const std::vector<std::uint8_t> next = int8_model(1, 4, 15);
   const std::span<const std::uint8_t> blob(next);
-  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), codec::crc32(next)};
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(next.size()), wire::upload_crc(next)};
   rig.ask([&](auto out) { return wire::encode(begin, out); });
   std::array<std::uint8_t, 1100> m{};
   const std::size_t n = wire::encode(wire::UploadChunk{0, blob.first(1024)}, m);
@@ -253,6 +255,40 @@ TEST_F(Device, IdleHoldsTheArmsWithoutOverruns) {
   }
 }
 
+// An upload announced with crc; the first error the device answers, or nothing.
+std::optional<wire::DeviceError> upload_as(DeviceRig<>& rig, std::span<const std::uint8_t> blob, std::uint32_t crc) {
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), crc};
+  if (auto e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); }))) return e;
+  for (std::size_t at = 0; at < blob.size(); at += 1024) {
+    const wire::UploadChunk c{static_cast<std::uint32_t>(at),
+                              blob.subspan(at, std::min<std::size_t>(1024, blob.size() - at))};
+    if (auto e = wire::decode_error(rig.ask([&](auto out) { return wire::encode(c, out); }))) return e;
+  }
+  return rig.commit();
+}
+
+TEST_F(Device, TheUploadAnnouncesTheBlobsOwnCrcAndAnotherModelIsRefused) {
+  const std::vector<std::uint8_t> next = int8_model(1, 4, 21);
+  const std::uint32_t identity = nn::parse_model_blob(next)->crc;
+  ASSERT_EQ(wire::upload_crc(next), identity) << "an intact blob's own CRC: the CRC-32 of the bytes before its last 4";
+  EXPECT_FALSE(upload_as(rig, next, identity)) << "the blob's own CRC announced";
+  EXPECT_EQ(rig.status().model.crc, identity) << "the model announced is the one now active";
+
+  // The CRC of the whole file is the same residue for every intact blob: it names no model.
+  const std::vector<std::uint8_t> other = int8_model(1, 4, 22);
+  ASSERT_EQ(codec::crc32(other), codec::crc32(next));
+  auto e = upload_as(rig, other, codec::crc32(other));
+  ASSERT_TRUE(e) << "the residue was taken for a model's CRC";
+  EXPECT_EQ(e->code, wire::ErrorCode::transfer_crc) << text(*e);
+  EXPECT_EQ(e->a, wire::upload_crc(other));
+  EXPECT_EQ(e->b, 0x2144DF1Cu);
+  // An intact model other than the one announced.
+  e = upload_as(rig, other, identity);
+  ASSERT_TRUE(e) << "another model than the one announced was committed";
+  EXPECT_EQ(e->code, wire::ErrorCode::transfer_crc) << text(*e);
+  EXPECT_EQ(rig.status().model.crc, identity);
+}
+
 TEST_F(Device, AReusedSequenceNumberWithAnotherMessageIsCarriedOut) {
   const std::uint8_t seq = ++rig.sequence;
   const std::uint8_t status[] = {static_cast<std::uint8_t>(wire::MessageType::status)};
@@ -325,7 +361,7 @@ TEST_F(SerialDevice, AChunkLargerThanHelloAdvertisesIsRefused) {
   ASSERT_EQ(hello->max_chunk, 1024);
   const std::vector<std::uint8_t> blob = int8_model(1, 4, 23);
   const std::span<const std::uint8_t> b(blob);
-  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+  const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob)};
   ASSERT_FALSE(wire::decode_error(rig.ask([&](auto out) { return wire::encode(begin, out); })));
   const auto e = wire::decode_error(rig.ask([&](auto out) {
     return wire::encode(wire::UploadChunk{0, b.first(2048)}, out);

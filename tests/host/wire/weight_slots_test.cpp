@@ -118,7 +118,7 @@ TEST(WeightSlots, ACandidateThatFailsProbationIsRejectedAndThePreviousModelResto
   // check was skipped: sealed directly.
   const std::vector<std::uint8_t> bad = with_wrong_self_test(int8_model(1, 8, 4), 1, 8);
   firmware::WeightSlots<hal::RamFlash> slots(flash, kSlotBytes);
-  ASSERT_FALSE(slots.begin(static_cast<std::uint32_t>(bad.size()), codec::crc32(bad), 0));
+  ASSERT_FALSE(slots.begin(static_cast<std::uint32_t>(bad.size()), wire::upload_crc(bad), 0));
   ASSERT_FALSE(slots.write(0, bad));
   ASSERT_FALSE(slots.complete());
   ASSERT_FALSE(slots.seal(99));

@@ -1,8 +1,8 @@
 // The messages of the device protocol, version 3 (2 added the joint fault and the bus cycle
-// to the status, 3 the replies dropped). Every request packet from the host, one holding a
-// sequence number alone included, gets exactly one reply packet carrying the request's
-// sequence number: its own reply type, ack, or error. Telemetry flows from the device unasked
-// (telemetry.hpp).
+// to the status, 3 the replies dropped and the blob's own CRC in upload_begin). Every request
+// packet from the host, one holding a sequence number alone included, gets exactly one reply
+// packet carrying the request's sequence number: its own reply type, ack, or error. Telemetry
+// flows from the device unasked (telemetry.hpp).
 //
 //   hello          oldest, newest version the host speaks      → hello_reply
 //   status         —                                          → status_reply
@@ -10,7 +10,7 @@
 //   set_task       x, y [m], T [s] (the commands of Sec. V-A)  → ack | error
 //   set_telemetry  decimation (0 off, n: every n-th tick)     → ack | error
 //   heartbeat      — (keeps the link alive in autonomous)     → ack | error
-//   upload_begin   size, CRC-32 of the blob                   → chunk_ack(0) | error
+//   upload_begin   size, the blob's own CRC (upload_crc)      → chunk_ack(0) | error
 //   upload_chunk   offset, bytes                              → chunk_ack(next offset) | error
 //   upload_commit  — (check, commit, activate)                → commit_reply | error
 //
@@ -107,8 +107,16 @@ struct Status {
 
 struct UploadBegin {
   std::uint32_t size = 0;
-  std::uint32_t crc = 0;
+  std::uint32_t crc = 0;  // upload_crc(blob)
 };
+
+// A model blob ends with its own CRC-32 over the bytes before it (nn/model_blob_layout.hpp).
+inline constexpr std::size_t kBlobCrcBytes = 4;
+
+// The CRC an upload_begin announces: the CRC-32 of the blob's bytes before its last
+// kBlobCrcBytes, which an intact blob stores there; the model's identity once it is active
+// (ModelIdentity::crc).
+std::uint32_t upload_crc(std::span<const std::uint8_t> blob);
 
 struct UploadChunk {
   std::uint32_t offset = 0;

@@ -10,9 +10,9 @@
 namespace turner::wire {
 
 // A host offers a range in hello and the device picks the highest both know, or refuses with
-// version_unsupported. Version 2 grew the status reply (joint fault, bus cycle), version 3 grew
-// it again (replies dropped). An older status no longer decodes, so older versions are not
-// offered any more.
+// version_unsupported. Version 2 grew the status reply (joint fault, bus cycle); version 3 grew
+// it again (replies dropped) and made upload_begin announce the blob's own CRC. An older status
+// no longer decodes, so older versions are not offered any more.
 inline constexpr std::uint8_t kProtocolVersion = 3;
 inline constexpr std::uint8_t kOldestProtocolVersion = 3;
 

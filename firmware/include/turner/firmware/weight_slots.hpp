@@ -6,14 +6,17 @@
 //                   commit (the image is complete and checked), confirmed (it passed its
 //                   self-test on this device), rejected (it failed it)
 //
-// A slot is valid when committed, not rejected, and its bytes still match the CRC; the
-// active model is the newest confirmed valid slot, and a newer committed one that is not yet
-// confirmed is the candidate for probation. The trailer's sector is erased first when an
-// upload starts, so a slot being written is never taken for a committed one; image sectors
-// are erased as the upload reaches them. Every write is one storage call, and a power loss
-// between any two of them (or during one) leaves the previous valid slot as it was.
+// The trailer's CRC is the CRC-32 of the whole image (not the one upload_begin announces), so
+// that a slot is checked without parsing it. A slot is valid when committed, not rejected, and
+// its bytes still match that CRC; the active model is the newest confirmed valid slot, and a
+// newer committed one that is not yet confirmed is the candidate for probation. The trailer's
+// sector is erased first when an upload starts, so a slot being written is never taken for a
+// committed one; image sectors are erased as the upload reaches them. Every write is one
+// storage call, and a power loss between any two of them (or during one) leaves the previous
+// valid slot as it was.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -23,6 +26,7 @@
 #include "turner/hal/nv_storage.hpp"
 #include "turner/wire/byte_io.hpp"
 #include "turner/wire/device_error.hpp"
+#include "turner/wire/messages.hpp"
 
 namespace turner::firmware {
 
@@ -91,7 +95,8 @@ class WeightSlots {
     return c;
   }
 
-  // Starts writing an image of size bytes into the slot that is not `running`.
+  // Starts writing an image of size bytes into the slot that is not `running`; crc is the one
+  // upload_begin announces (wire::upload_crc of the image).
   std::optional<wire::DeviceError> begin(std::uint32_t size, std::uint32_t crc, std::optional<std::size_t> running) {
     if (size == 0 || size > capacity()) {
       return wire::DeviceError{wire::ErrorCode::upload_too_large, size, static_cast<std::uint32_t>(capacity())};
@@ -106,6 +111,7 @@ class WeightSlots {
     crc_ = crc;
     received_ = 0;
     running_crc_ = codec::Crc32{};
+    body_crc_ = 0;
     open_ = true;
     return std::nullopt;
   }
@@ -125,17 +131,22 @@ class WeightSlots {
       ++erased_;
     }
     if (!storage_.program(base + offset, bytes)) return storage_error(base + offset);
-    running_crc_.update(bytes);
+    // The CRC announced covers the bytes before the blob's own CRC; the trailer's, all of them.
+    const std::size_t body_end = size_ > wire::kBlobCrcBytes ? size_ - wire::kBlobCrcBytes : 0;
+    const std::size_t in_body = offset < body_end ? std::min<std::size_t>(bytes.size(), body_end - offset) : 0;
+    running_crc_.update(bytes.first(in_body));
+    if (in_body > 0 && offset + in_body == body_end) body_crc_ = running_crc_.value();
+    running_crc_.update(bytes.subspan(in_body));
     received_ = static_cast<std::uint32_t>(end);
     return std::nullopt;
   }
 
-  // The whole upload arrived and matches the CRC announced: the bytes to check before seal().
+  // The whole upload arrived and is the model announced: the bytes to check before seal().
+  // Its last kBlobCrcBytes are left to the blob's parser, which compares them with the same CRC.
   [[nodiscard]] std::optional<wire::DeviceError> complete() const {
     if (!open_) return wire::DeviceError{wire::ErrorCode::no_upload};
     if (received_ != size_) return wire::DeviceError{wire::ErrorCode::upload_incomplete, received_, size_};
-    if (running_crc_.value() != crc_)
-      return wire::DeviceError{wire::ErrorCode::transfer_crc, running_crc_.value(), crc_};
+    if (body_crc_ != crc_) return wire::DeviceError{wire::ErrorCode::transfer_crc, body_crc_, crc_};
     return std::nullopt;
   }
   [[nodiscard]] std::span<const std::uint8_t> uploaded() const { return image(target_, size_); }
@@ -146,7 +157,7 @@ class WeightSlots {
   // Writes the trailer, commit marker last: the upload becomes the candidate.
   std::optional<wire::DeviceError> seal(std::uint32_t generation) {
     std::uint8_t head[12];
-    wire::ByteWriter(head).u32(size_).u32(crc_).u32(generation);
+    wire::ByteWriter(head).u32(size_).u32(running_crc_.value()).u32(generation);
     open_ = false;
     const std::size_t at = trailer_offset(target_);
     if (!storage_.program(at, head)) return storage_error(at);
@@ -185,7 +196,8 @@ class WeightSlots {
   std::uint32_t size_ = 0;
   std::uint32_t crc_ = 0;
   std::uint32_t received_ = 0;
-  codec::Crc32 running_crc_{};
+  codec::Crc32 running_crc_{};  // of every byte received
+  std::uint32_t body_crc_ = 0;  // of those before the blob's own CRC, once they are all in
   bool open_ = false;
 };
 
