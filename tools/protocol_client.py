@@ -37,7 +37,7 @@ ERROR_CODES = {1: "unknown_message", 2: "malformed", 3: "version_unsupported", 4
                6: "no_model", 7: "no_task", 8: "bad_task", 9: "not_idle", 10: "upload_too_large", 11: "no_upload",
                12: "chunk_out_of_order", 13: "chunk_beyond_end", 14: "upload_incomplete", 15: "transfer_crc",
                16: "blob_refused", 17: "wrong_shape", 18: "self_test_failed", 19: "storage_failed",
-               20: "bad_decimation"}
+               20: "bad_decimation", 21: "chunk_too_large"}
 BLOB_FIELDS = ["header", "alignment", "magic", "version", "total_bytes", "crc", "scheme", "layers", "units", "inputs",
                "outputs", "fed_back_outputs", "input_headroom", "test_steps", "test_tolerance", "normalisation",
                "cell_frac_bits", "gate_bias", "row_multiplier", "row_shift", "gate_weights", "output_scale",
@@ -59,11 +59,13 @@ STATUS_FIELDS = [(1, "B", "mode"), (2, "B", "safe_reason"), (25, "B", "task_set"
                  (30, "f", "task_y_m"), (34, "f", "task_T_s"), (38, "I", "ticks"), (42, "I", "overruns"),
                  (46, "I", "worst_tick_us"), (50, "H", "decimation"), (52, "I", "telemetry_sent"),
                  (56, "I", "telemetry_dropped"), (60, "I", "link_errors"), (64, "I", "upload_received"),
-                 (68, "I", "rollbacks"), (77, "I", "bus_cycle_us"), (81, "I", "bus_cycle_mean_us")]
+                 (68, "I", "rollbacks"), (77, "I", "bus_cycle_us"), (81, "I", "bus_cycle_mean_us"),
+                 (85, "I", "replies_dropped")]
 ERROR_FIELDS = [(1, "B", "code"), (2, "I", "a"), (6, "I", "b"), (10, "B", "blob_field"), (11, "B", "blob_problem"),
                 (12, "I", "blob_layer"), (16, "I", "blob_index"), (20, "i", "blob_found"), (24, "i", "blob_expected"),
                 (28, "i", "blob_lower")]
-LENGTHS = {HELLO_REPLY: 13, STATUS_REPLY: 85, ACK: 1, CHUNK_ACK: 5, COMMIT_REPLY: 23, ERROR: 32}
+LENGTHS = {HELLO_REPLY: 13, STATUS_REPLY: 89, ACK: 1, CHUNK_ACK: 5, COMMIT_REPLY: 23, ERROR: 32}
+PROTOCOL_VERSION = 3
 
 THETA_UNIT, OMEGA_UNIT, TAU_UNIT = 1e-4, 1e-3, 1e-3
 NOT_FINITE = -32768
@@ -170,7 +172,7 @@ class Link:
 
 
 # Requests (the message, without the sequence byte).
-def hello(oldest=2, newest=2):
+def hello(oldest=PROTOCOL_VERSION, newest=PROTOCOL_VERSION):
     return struct.pack("<BBB", HELLO, oldest, newest)
 
 
@@ -192,6 +194,11 @@ def set_telemetry(decimation):
 
 def heartbeat():
     return bytes([HEARTBEAT])
+
+
+def upload_crc(blob):
+    """What upload_begin announces: the blob's own CRC, the CRC-32 of its bytes before the last 4."""
+    return zlib.crc32(blob[:-4])
 
 
 def upload_begin(size, crc):
@@ -297,7 +304,8 @@ class Client:
                     self.telemetry.append(decode(p[1:]))
                 elif len(p) >= 2 and p[0] == packet[0]:
                     return p
-        raise TimeoutError(f"no reply to request {packet[1]:#04x} (sequence {packet[0]}) after {tries} tries")
+        kind = f"{packet[1]:#04x}" if len(packet) > 1 else "of a sequence number alone"
+        raise TimeoutError(f"no reply to request {kind} (sequence {packet[0]}) after {tries} tries")
 
     def request(self, message, timeout=0.2):
         self.sequence = (self.sequence + 1) % 256
@@ -316,7 +324,7 @@ class Client:
         return samples
 
     def upload(self, blob, max_chunk):
-        self.request(upload_begin(len(blob), zlib.crc32(blob)))
+        self.request(upload_begin(len(blob), upload_crc(blob)))
         for at in range(0, len(blob), max_chunk):
             ack = self.request(upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
             if ack["next_offset"] != at + len(blob[at:at + max_chunk]):

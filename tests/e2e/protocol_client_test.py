@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """tools/protocol_client.py, the client written from docs/protocol.md alone, against turner-device
-on pseudo-terminals. With the model plant: hello and its version range; uploads (the residue
-CRC, a wrong announced CRC, two refused blobs whose error tails are checked field by field);
-telemetry off at start, then decoded in idle (the rest pose), autonomous and teleop (the
-leader's block) and SAFE; the mode rules and their errors; the replay rule; dropped telemetry
-as gaps; and the status field by field against what `turner status` prints for the same device,
-the model identity after the flags byte included. On Dynamixel buses (`turner servo-emulator`):
-the bus cycle, and a servo's fault with its arm, joint, ID and bits.
+on pseudo-terminals. With the model plant: hello and its version range, refusals of ranges
+below and above; uploads (the blob's own CRC announced, the whole file's residue and a wrong
+CRC refused, a chunk above max_chunk refused, two refused blobs whose error tails are checked
+field by field); telemetry off at start, then decoded in idle (the rest pose), autonomous and
+teleop (the leader's block) and SAFE; the mode rules and their errors; a packet of its sequence
+number alone, a heartbeat too long; the replay rule, a new message under a reused number
+included; dropped telemetry as gaps; requests carried out while the host does not read, every
+reply arriving or counted; and the status field by field against what `turner status` prints
+for the same device, the model identity after the flags byte included. On Dynamixel buses
+(`turner servo-emulator`): the bus cycle, and a servo's fault with its arm, joint, ID and bits.
 
     protocol_client_test.py TURNER TURNER_DEVICE PROTOCOL_CLIENT
 """
@@ -89,12 +92,13 @@ def turner_status(port):
 
 
 def uploads(client, blob, max_chunk):
-    """A damaged blob, a wrong announced CRC, then the intact blob."""
+    """A damaged blob, wrong announced CRCs, a chunk too large, then the intact blob."""
     check(zlib.crc32(blob) == RESIDUE, f"the CRC over the whole blob is {zlib.crc32(blob):08x}, not the residue")
     damaged = bytearray(blob)
     damaged[300] ^= 0x55
     damaged = bytes(damaged)
     stored = struct.unpack("<I", blob[-4:])[0]
+    check(pc.upload_crc(blob) == stored, f"the blob's own CRC {pc.upload_crc(blob):08x} is not its last 4 bytes")
     try:
         client.upload(damaged, max_chunk)
         raise AssertionError("a damaged blob was committed")
@@ -124,10 +128,16 @@ def uploads(client, blob, max_chunk):
                 err["blob_found"], err["blob_expected"], err["blob_lower"])
         check(tail == ("gate_bias", "out_of_range", 1, 3, 1 << 25, 1 << 24, -(1 << 24)), f"bias out of range: {err}")
 
-    client.request(pc.upload_begin(len(blob), 0x12345678))
-    for at in range(0, len(blob), max_chunk):
-        client.request(pc.upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
-    refused(client, pc.upload_commit(), 15, RESIDUE, 0x12345678)
+    # The whole file's CRC is the residue, the same for every intact blob: it names no model.
+    for announced in (0x12345678, RESIDUE):
+        client.request(pc.upload_begin(len(blob), announced))
+        for at in range(0, len(blob), max_chunk):
+            client.request(pc.upload_chunk(at, blob[at:at + max_chunk]), timeout=1.0)
+        refused(client, pc.upload_commit(), 15, stored, announced)
+
+    client.request(pc.upload_begin(len(blob), pc.upload_crc(blob)))
+    refused(client, pc.upload_chunk(0, blob[:2 * max_chunk]), 21, 2 * max_chunk, max_chunk)
+    check(client.request(pc.status())["upload_received"] == 0, "a refused chunk was written")
 
     active = client.upload(blob, max_chunk)["active"]
     check(active["present"] and active["confirmed"], f"the model is not active and confirmed: {active}")
@@ -139,8 +149,8 @@ def uploads(client, blob, max_chunk):
 
 def compare_status(hello, before, printed, after):
     """The decoded fields against `turner status` (printed), read between before and after."""
-    check(printed["device"].startswith("SIL (host process), protocol 2,") and hello["kind"] == 1 and
-          hello["version"] == 2, f"device: {printed['device']} vs {hello}")
+    check(printed["device"].startswith(f"SIL (host process), protocol {pc.PROTOCOL_VERSION},") and
+          hello["kind"] == 1 and hello["version"] == pc.PROTOCOL_VERSION, f"device: {printed['device']} vs {hello}")
     capacity = re.match(r"models up to (\d+) x (\d+), (\d+) bytes a slot; upload chunks of (\d+) bytes",
                         printed["capacity"])
     check(capacity and [int(g) for g in capacity.groups()] ==
@@ -161,11 +171,12 @@ def compare_status(hello, before, printed, after):
               f"joint fault {s['joint_fault']} / {printed}")
     loop = re.match(r"(\d+) ticks of 2 ms, (\d+) overruns, worst tick (\d+) us", printed["loop"])
     telemetry = re.match(r"every (\d+) tick\(s\), [0-9.]+ Hz, (\d+) samples sent, (\d+) dropped", printed["telemetry"])
-    link = re.match(r"(\d+) damaged", printed["link"])
+    link = re.match(r"(\d+) damaged or malformed frames received by the device, (\d+) replies dropped",
+                    printed["link"])
     check(loop and telemetry and link, f"unexpected status text {printed}")
     check(before["decimation"] == after["decimation"] == int(telemetry.group(1)), f"telemetry: {printed['telemetry']}")
     counts = [("ticks", loop, 1), ("overruns", loop, 2), ("worst_tick_us", loop, 3), ("telemetry_sent", telemetry, 2),
-              ("telemetry_dropped", telemetry, 3), ("link_errors", link, 1)]
+              ("telemetry_dropped", telemetry, 3), ("link_errors", link, 1), ("replies_dropped", link, 2)]
     for name, match, group in counts:
         check(before[name] <= int(match.group(group)) <= after[name],
               f"{name}: turner printed {match.group(group)}, decoded {before[name]} before and {after[name]} after")
@@ -188,6 +199,36 @@ def overflow(client):
         "telemetry_dropped"]
     check(dropped > 0 and gaps == dropped and len(samples) == sent,
           f"{len(samples)} samples with {gaps} missing; the device sent {sent} and dropped {dropped}")
+
+
+def unread_replies(client):
+    """Requests while nobody reads: each is carried out, and each reply reaches the host or is
+    counted as dropped. The device's buffer is full only once the pseudo-terminal's is, and the
+    requests must be read before the host reads again, which a busy machine may take longer to
+    reach: tried with longer waits until replies are dropped."""
+    for wait in (3.0, 6.0, 12.0):
+        before = client.request(pc.status())
+        client.request(pc.set_telemetry(1))
+        time.sleep(wait)  # as in overflow(): the pseudo-terminal and the device's buffer fill
+        sent = []
+        for message in [pc.status()] * 8 + [pc.set_telemetry(0)]:
+            client.sequence = (client.sequence + 1) % 256
+            sent.append(client.sequence)
+            client.link.send(bytes([client.sequence]) + message)
+        time.sleep(wait / 6)  # the device reads them while nobody reads its replies
+        answered = set()
+        while (p := client.link.receive(0.3)) is not None:
+            if len(p) >= 2 and p[1] != pc.TELEMETRY and p[0] in sent:
+                answered.add(p[0])
+        after = client.request(pc.status())
+        dropped = after["replies_dropped"] - before["replies_dropped"]
+        check(after["decimation"] == 0, "the set_telemetry sent while nobody read was not carried out")
+        check(len(answered) + dropped == len(sent),
+              f"{len(answered)} of {len(sent)} replies arrived, {dropped} counted as dropped")
+        if dropped > 0:
+            return
+    raise AssertionError(f"no reply dropped after {wait} s of telemetry nobody read: "
+                         f"{after['telemetry_dropped'] - before['telemetry_dropped']} samples dropped")
 
 
 def dynamixel(work):
@@ -292,6 +333,8 @@ def errors_and_replay(client):
     refused(client, pc.set_telemetry(501), 20, 501)
     refused(client, bytes([0x07]), 1, 0x07)
     refused(client, bytes([pc.STATUS, 0]), 2, pc.STATUS, 2)
+    refused(client, b"", 2, 0, 0)  # a packet of its sequence number alone
+    refused(client, bytes([pc.HEARTBEAT, 0]), 2, pc.HEARTBEAT, 2)
     refused(client, pc.set_task(0.0, 0.0, 0.0), 8, 2)
     refused(client, pc.set_mode(4), 2, pc.SET_MODE, 2)
 
@@ -305,6 +348,13 @@ def errors_and_replay(client):
     later = client.request(pc.status())
     check(later["ticks"] > pc.decode(first[1:])["ticks"], "a new status request was not run")
 
+    # Another message under the number just used is a new request, carried out.
+    check(pc.decode(client.exchange(bytes([client.sequence]) + pc.set_telemetry(250))[1:])["type"] == "ack",
+          "a set_telemetry under the status's number got the status reply")
+    check(client.request(pc.status())["decimation"] == 250, "a set_telemetry under a reused number was not run")
+    client.request(pc.set_telemetry(0))
+    client.collect(0.1)
+
 
 def main():
     work = tempfile.mkdtemp()
@@ -316,8 +366,10 @@ def main():
 
         client = pc.Client(pc.Link(port))
         hello = client.request(pc.hello())
-        check(client.request(pc.hello(1, 5))["version"] == 2, "hello 1..5 did not choose version 2")
-        refused(client, pc.hello(3, 5), 3, 5, 2)
+        version = pc.PROTOCOL_VERSION
+        check(client.request(pc.hello(1, 5))["version"] == version, f"hello 1..5 did not choose version {version}")
+        refused(client, pc.hello(version + 1, 5), 3, version + 1, version)  # the tool is newer
+        refused(client, pc.hello(1, version - 1), 3, version - 1, version)  # the tool is older
         s = client.request(pc.status())
         check((s["decimation"], s["telemetry_sent"]) == (0, 0), f"telemetry not off at start: {s}")
         check(client.collect(0.2) == [], "telemetry arrived before it was turned on")
@@ -326,6 +378,7 @@ def main():
         telemetry_and_modes(client)
         errors_and_replay(client)
         overflow(client)
+        unread_replies(client)
 
         # What `turner status` is compared with: two damaged frames (too short, bad CRC), an upload
         # in progress, telemetry on.
@@ -333,7 +386,7 @@ def main():
         damaged = bytearray(pc.frame(bytes([0x01, pc.STATUS])))
         damaged[-2] ^= 0x01
         os.write(client.link.fd, bytes(damaged))
-        client.request(pc.upload_begin(len(blob), zlib.crc32(blob)))
+        client.request(pc.upload_begin(len(blob), pc.upload_crc(blob)))
         client.request(pc.upload_chunk(0, blob[:hello["max_chunk"]]))
         client.request(pc.set_telemetry(250))
         before = client.request(pc.status())

@@ -29,12 +29,23 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
           .append(": update the firmware or the tool");
       break;
     case ErrorCode::malformed:
+      if (e.b == 0) {
+        t.append("the device got a packet with a sequence number and no message: send a message after it");
+        break;
+      }
       t.append("the device got a malformed message (type 0x").append_hex32(e.a).append(", ").append_uint(e.b);
       t.append(" bytes): the tool and firmware disagree on the protocol; update one of them");
       break;
     case ErrorCode::version_unsupported:
-      t.append("protocol version mismatch (tool up to ").append_uint(e.a).append(", device from ").append_uint(e.b);
-      t.append("): update the tool");
+      // The device names the two ends of the gap: the host's newest and its own oldest when the
+      // host is the older one, the host's oldest and its own newest when the device is.
+      if (e.a < e.b) {
+        t.append("protocol version mismatch (tool up to ").append_uint(e.a).append(", device from ").append_uint(e.b);
+        t.append("): update the tool");
+      } else {
+        t.append("protocol version mismatch (tool from ").append_uint(e.a).append(", device up to ").append_uint(e.b);
+        t.append("): update the firmware");
+      }
       break;
     case ErrorCode::mode_refused:
       t.append("cannot go from ").append(mode_of(e.a)).append(" to ").append(mode_of(e.b));
@@ -103,6 +114,10 @@ std::size_t describe(const DeviceError& e, std::span<char> out) {
       break;
     case ErrorCode::bad_decimation:
       t.append("telemetry decimation ").append_uint(e.a).append(" is not allowed: 0 (off) or 1 to 500");
+      break;
+    case ErrorCode::chunk_too_large:
+      t.append("an upload chunk of ").append_uint(e.a).append(" bytes is larger than the ").append_uint(e.b);
+      t.append(" this link takes: send chunks of at most hello's max_chunk");
       break;
     case ErrorCode::blob_refused: break;
   }

@@ -1,6 +1,7 @@
 // The firmware application in a test: modelled arms, RAM flash, a clock the test moves, and
-// a packet pipe in place of the link, with a host side that numbers requests as the tool
-// does. Everything the device replies is kept for inspection.
+// a packet pipe in place of the link (or serial_pipe.hpp's, through the serial framing), with
+// a host side that numbers requests as the tool does. Everything the device replies is kept
+// for inspection.
 #pragma once
 
 #include <memory>
@@ -29,9 +30,9 @@ struct Flash {
   Flash() { bytes.fill(0xFF); }
 };
 
-template <hal::NvStorage Storage = hal::RamFlash>
+template <hal::NvStorage Storage = hal::RamFlash, firmware::Transport Pipe = PacketPipe>
 struct DeviceRig {
-  using App = firmware::Application<hal::model::ModelJointBus, PacketPipe, Storage, ManualClock>;
+  using App = firmware::Application<hal::model::ModelJointBus, Pipe, Storage, ManualClock>;
 
   explicit DeviceRig(Storage& s)
       : storage(s),
@@ -87,7 +88,7 @@ struct DeviceRig {
 
   // The whole upload in chunks; the first error the device answers, or nothing.
   std::optional<wire::DeviceError> flash(std::span<const std::uint8_t> blob, std::size_t chunk = 1024) {
-    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), codec::crc32(blob)};
+    const wire::UploadBegin begin{static_cast<std::uint32_t>(blob.size()), wire::upload_crc(blob)};
     if (auto e = wire::decode_error(ask([&](auto out) { return wire::encode(begin, out); }))) return e;
     for (std::size_t at = 0; at < blob.size(); at += chunk) {
       const wire::UploadChunk c{static_cast<std::uint32_t>(at), blob.subspan(at, std::min(chunk, blob.size() - at))};
@@ -102,7 +103,7 @@ struct DeviceRig {
 
   Storage& storage;
   ManualClock clock;
-  PacketPipe pipe;
+  Pipe pipe;
   hal::model::ModelJointBus bus;
   firmware::DeviceEngine engine;
   firmware::ModelStore<Storage, firmware::DeviceEngine> store;

@@ -12,8 +12,8 @@ namespace turner::wire {
 
 enum class ErrorCode : std::uint8_t {
   unknown_message = 1,      // a = the type
-  malformed = 2,            // a = the type, b = the length
-  version_unsupported = 3,  // a = the host's newest, b = the device's oldest
+  malformed = 2,            // a = the type, b = the length (0, 0: a sequence number alone)
+  version_unsupported = 3,  // a, b = the host's and the device's nearest versions (a < b: the host's is older)
   mode_refused = 4,         // a = the current mode, b = the requested mode
   safe_latched = 5,         // a = the safe reason
   no_model = 6,             // autonomous needs a confirmed model
@@ -31,6 +31,7 @@ enum class ErrorCode : std::uint8_t {
   self_test_failed = 18,    // a, b = max error and tolerance as float bits
   storage_failed = 19,      // a = the offset
   bad_decimation = 20,      // a = the value
+  chunk_too_large = 21,     // a = the chunk's bytes, b = the largest this link takes (hello's max_chunk)
 };
 
 struct DeviceError {

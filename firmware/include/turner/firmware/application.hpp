@@ -18,6 +18,7 @@
 
 #include <cstring>
 
+#include "turner/codec/crc32.hpp"
 #include "turner/control/bilateral_controller.hpp"
 #include "turner/firmware/arm_laws.hpp"
 #include "turner/firmware/autonomous_policy.hpp"
@@ -67,10 +68,13 @@ class Application {
     return true;
   }
 
+  // Requests are read whether or not the last reply has gone out, so that a host that does not
+  // read cannot hold up a command (SAFE among them); a reply still waiting for room when the
+  // next request is answered is dropped and counted, and the host's resend gets it again.
   void poll() {
     const std::uint32_t now_ms = clock_.periods() * kPeriod_ms;
-    if (reply_unsent_ && link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms)) reply_unsent_ = false;
-    while (!reply_unsent_) {
+    if (reply_unsent_) send_reply(now_ms);
+    for (;;) {
       const std::size_t n = link_.receive(rx_, now_ms);
       if (n == 0) break;
       handle(std::span<const std::uint8_t>(rx_, n), now_ms);
@@ -121,6 +125,7 @@ class Application {
       s.bus_cycle_us = bus_.worst_cycle_us();
       s.bus_cycle_mean_us = bus_.mean_cycle_us();
     }
+    s.replies_dropped = replies_dropped_;
     return s;
   }
 
@@ -293,35 +298,53 @@ class Application {
     return std::nullopt;
   }
 
+  void send_reply(std::uint32_t now_ms) {
+    reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+  }
+
   void handle(std::span<const std::uint8_t> packet, std::uint32_t now_ms) {
-    if (packet.size() < 2) return;
+    if (packet.empty()) return;  // no sequence number to answer with
     const std::uint8_t sequence = packet[0];
     const std::span<const std::uint8_t> message = packet.subspan(1);
-    const auto type = static_cast<wire::MessageType>(message[0]);
+    const std::uint32_t request_crc = codec::crc32(message);
     last_packet_tick_ = ticks_;
-    // A repeated sequence number is the host resending after a lost reply: the request was
-    // done once, so only the reply is sent again. hello starts a session and always runs.
-    if (type != wire::MessageType::hello && have_reply_ && sequence == last_sequence_) {
-      reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+    // The same sequence number and message again is the host resending after a lost reply:
+    // the request was done once, so only the reply is sent again. A new message under a reused
+    // number is a new request. hello starts a session and always runs.
+    const bool hello = !message.empty() && message[0] == static_cast<std::uint8_t>(wire::MessageType::hello);
+    if (!hello && have_reply_ && sequence == last_sequence_ && request_crc == last_request_crc_ &&
+        message.size() == last_request_bytes_) {
+      send_reply(now_ms);
       return;
     }
+    if (reply_unsent_) ++replies_dropped_;
     last_sequence_ = sequence;
+    last_request_crc_ = request_crc;
+    last_request_bytes_ = message.size();
     have_reply_ = true;
     reply_[0] = sequence;
-    const std::span<std::uint8_t> out(reply_ + 1, sizeof reply_ - 1);
-    std::size_t n = 0;
-    std::optional<wire::DeviceError> error;
+    reply_size_ = 1 + answer(message, std::span<std::uint8_t>(reply_ + 1, sizeof reply_ - 1));
+    send_reply(now_ms);
+  }
+
+  // Carries out one request: the length of its reply, written to out.
+  std::size_t answer(std::span<const std::uint8_t> message, std::span<std::uint8_t> out) {
     const auto malformed = [&] {
-      return wire::DeviceError{wire::ErrorCode::malformed, static_cast<std::uint32_t>(message[0]),
+      return wire::DeviceError{wire::ErrorCode::malformed, message.empty() ? 0u : message[0],
                                static_cast<std::uint32_t>(message.size())};
     };
-    switch (type) {
+    if (message.empty()) return wire::encode(malformed(), out);
+    std::size_t n = 0;
+    std::optional<wire::DeviceError> error;
+    switch (static_cast<wire::MessageType>(message[0])) {
       case wire::MessageType::hello: {
         const auto m = wire::decode_hello(message);
         if (!m) {
           error = malformed();
-        } else if (m->newest < wire::kOldestProtocolVersion || m->oldest > wire::kProtocolVersion) {
+        } else if (m->newest < wire::kOldestProtocolVersion) {
           error = wire::DeviceError{wire::ErrorCode::version_unsupported, m->newest, wire::kOldestProtocolVersion};
+        } else if (m->oldest > wire::kProtocolVersion) {
+          error = wire::DeviceError{wire::ErrorCode::version_unsupported, m->oldest, wire::kProtocolVersion};
         } else {
           wire::HelloReply r;
           r.version = m->newest < wire::kProtocolVersion ? m->newest : wire::kProtocolVersion;
@@ -338,7 +361,9 @@ class Application {
         n = message.size() == 1 ? wire::encode(status(), out) : 0;
         if (message.size() != 1) error = malformed();
         break;
-      case wire::MessageType::heartbeat: n = wire::encode_bare(wire::MessageType::ack, out); break;
+      case wire::MessageType::heartbeat:
+        if (message.size() != 1) error = malformed();
+        break;
       case wire::MessageType::set_mode: {
         const auto m = wire::decode_set_mode(message);
         error = m ? request_mode(*m) : malformed();
@@ -372,7 +397,15 @@ class Application {
       }
       case wire::MessageType::upload_chunk: {
         const auto c = wire::decode_upload_chunk(message);
-        error = c ? store_.write(c->offset, c->bytes) : malformed();
+        if (!c) {
+          error = malformed();
+        } else if (c->bytes.size() > link_.max_chunk()) {
+          // What hello promised, on every link: the serial receiver has room for a CAN chunk.
+          error = wire::DeviceError{wire::ErrorCode::chunk_too_large, static_cast<std::uint32_t>(c->bytes.size()),
+                                    link_.max_chunk()};
+        } else {
+          error = store_.write(c->offset, c->bytes);
+        }
         if (!error) n = wire::encode_chunk_ack(c->offset + static_cast<std::uint32_t>(c->bytes.size()), out);
         break;
       }
@@ -388,14 +421,10 @@ class Application {
         }
         if (!error) n = wire::encode(wire::CommitReply{store_.identity()}, out);
         break;
-      default:
-        error = wire::DeviceError{wire::ErrorCode::unknown_message, static_cast<std::uint32_t>(message[0])};
-        break;
+      default: error = wire::DeviceError{wire::ErrorCode::unknown_message, message[0]}; break;
     }
-    if (error) n = wire::encode(*error, out);
-    if (n == 0 && !error) n = wire::encode_bare(wire::MessageType::ack, out);
-    reply_size_ = n + 1;
-    reply_unsent_ = !link_.send(std::span<const std::uint8_t>(reply_, reply_size_), now_ms);
+    if (error) return wire::encode(*error, out);
+    return n != 0 ? n : wire::encode_bare(wire::MessageType::ack, out);
   }
 
   Bus& bus_;
@@ -430,11 +459,16 @@ class Application {
   std::uint16_t telemetry_sequence_ = 0;
   std::uint32_t telemetry_sent_ = 0;
   std::uint32_t telemetry_dropped_ = 0;
+  std::uint32_t replies_dropped_ = 0;
 
   std::uint8_t rx_[wire::kMaxPacketBytes];
   std::uint8_t reply_[160];
   std::size_t reply_size_ = 0;
+  // The replay cache: the last request's number, the CRC-32 and length of its message, and its
+  // reply (reply_).
   std::uint8_t last_sequence_ = 0;
+  std::uint32_t last_request_crc_ = 0;
+  std::size_t last_request_bytes_ = 0;
   bool have_reply_ = false;
   bool reply_unsent_ = false;
 };
