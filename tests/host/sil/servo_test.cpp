@@ -39,9 +39,7 @@ TEST(SilServos, TheCraneX7ServosCarryTheirDataSheets) {
   for (std::size_t i = 0; i < turner::kJointCount; ++i) {
     EXPECT_DOUBLE_EQ(p.torque_limit[i], turner::crane_x7::kStallTorque[i]) << i;
     EXPECT_DOUBLE_EQ(p.no_load_speed[i], turner::crane_x7::kNoLoadSpeed_rad_s[i]) << i;
-    EXPECT_NEAR(p.torque_step[i],
-                static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) * 2.69e-3, 1e-6)
-        << i;
+    EXPECT_NEAR(p.torque_step[i], static_cast<double>(dxl.joints[i].torque_constant_Nm_per_A) * 2.69e-3, 1e-6) << i;
   }
   EXPECT_NEAR(p.no_load_speed[1], 30.0 * 2.0 * M_PI / 60.0, 1e-5);  // θ2: XM540-W270
   EXPECT_NEAR(p.no_load_speed[0], 46.0 * 2.0 * M_PI / 60.0, 1e-5);  // XM430-W350
