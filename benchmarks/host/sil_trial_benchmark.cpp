@@ -27,7 +27,7 @@ void trial(benchmark::State& state, bool with_cameras) {
   double simulated_s = 0.0;
   bool all_succeeded = true;
   for (auto _ : state) {
-    const turner::dataset::Episode e = session.demonstrate(spec);
+    const turner::dataset::Episode e = session.demonstrate(spec).episode;
     simulated_s += static_cast<double>(e.leader.size()) / e.rate_hz;
     all_succeeded = all_succeeded && e.success;
     benchmark::DoNotOptimize(e.leader.data());

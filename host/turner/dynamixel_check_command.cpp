@@ -62,6 +62,12 @@ void line(const dataset::Episode& sil, const dataset::Episode& dxl, const char* 
   std::fflush(stdout);
 }
 
+void print_safe(const char* path, const sil::DemonstrationOutcome& out) {
+  if (out.final_mode == wire::Mode::safe) {
+    fmt::print("    {}: the device entered SAFE ({})\n", path, wire::safe_reason_text(out.safe_reason));
+  }
+}
+
 void run(const Options& o) {
   std::vector<sil::DemonstrationCondition> set = sil::paper_demonstration_set();
   if (o.demonstrations < set.size()) set.resize(o.demonstrations);
@@ -78,10 +84,12 @@ void run(const Options& o) {
     rig.connect();
     for (const auto& c : conditions) {
       const sil::DemonstrationSpec spec = sil::to_spec(c, o.seed);
-      const dataset::Episode direct = session.demonstrate(spec);
-      const dataset::Episode over_bus = session.demonstrate(spec, rig);
-      line(direct, over_bus);
-      demos.add(direct, over_bus);
+      const sil::DemonstrationOutcome direct = session.demonstrate(spec);
+      const sil::DemonstrationOutcome over_bus = session.demonstrate(spec, rig);
+      line(direct.episode, over_bus.episode);
+      demos.add(direct.episode, over_bus.episode);
+      print_safe("SIL", direct);
+      print_safe("Dynamixel", over_bus);
     }
     const auto& f = rig.servos(hal::Arm::follower);
     fmt::print("  ({:.0f} g) follower bus: {} Sync Reads, {} Sync Writes, {} bad packets at the servos\n", mass * 1000,

@@ -30,8 +30,12 @@ struct CollectOptions {
 void collect(const CollectOptions& o) {
   const auto set = sil::paper_demonstration_set();
   Progress bar("demonstrations", set.size());
-  sil::collect(set, o.out, o.seed, o.threads, [&](std::size_t done, std::size_t) { bar.update(done); });
+  std::vector<std::string> notes;
+  sil::collect(
+      set, o.out, o.seed, o.threads, [&](std::size_t done, std::size_t) { bar.update(done); },
+      [&](const std::string& text) { notes.push_back(text); });
   bar.finish();
+  for (const std::string& text : notes) fmt::print(stderr, "{}\n", text);
   const dataset::Manifest manifest = dataset::Manifest::load(o.out);
   int successes = 0;
   double worst_time_error = 0.0;
@@ -129,7 +133,7 @@ void survey(const SurveyCommandOptions& o) {
   int successes = 0, disagreements = 0;
   double worst_time_error = 0.0, sum_time_error = 0.0, worst_position_error = 0.0;
   int timed = 0;
-  std::map<std::string, int> failure_ends;
+  std::map<std::string, int> failure_ends, safe_ends;
   for (const auto& t : trials) {
     auto& cell = cells[{static_cast<int>(t.position), t.commanded_T_s}];
     cell.second++;
@@ -153,10 +157,15 @@ void survey(const SurveyCommandOptions& o) {
       }
     } else {
       failure_ends[t.object_end]++;
-      fmt::print("  failed: {} T={:g} s {:.0f} g trial {}: the object ended: {}\n", sil::position_name(t.position),
-                 t.commanded_T_s, t.mass_kg * 1000.0, t.trial, t.object_end);
+      const bool safe = t.end_mode == wire::Mode::safe;
+      if (safe) safe_ends[wire::safe_reason_text(t.safe_reason)]++;
+      fmt::print("  failed: {} T={:g} s {:.0f} g trial {}: {}the object ended: {}\n", sil::position_name(t.position),
+                 t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
+                 safe ? fmt::format("the device entered SAFE ({}); ", wire::safe_reason_text(t.safe_reason)) : "",
+                 t.object_end);
     }
-    if (t.success_vision != t.success_truth) {
+    // A demonstration the device stopped is a failure whatever the tray shows: not the judge's.
+    if (t.end_mode == wire::Mode::teleop && t.success_vision != t.success_truth) {
       ++disagreements;
       fmt::print("  disagreement: {} T={:g} s {:.0f} g trial {}: the tray image says {}, the simulation {}\n",
                  sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
@@ -180,8 +189,18 @@ void survey(const SurveyCommandOptions& o) {
     for (const auto& [end, n] : failure_ends) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", end, n);
     fmt::print("failures by where the object ended (simulation): {}\n", ends);
   }
-  fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials\n", disagreements,
-             trials.size());
+  int safe_trials = 0;
+  if (!safe_ends.empty()) {
+    std::string reasons;
+    for (const auto& [reason, n] : safe_ends) {
+      reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", reason, n);
+      safe_trials += n;
+    }
+    fmt::print("failures the device ended in SAFE: {} ({})\n", safe_trials, reasons);
+  }
+  fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials{}\n",
+             disagreements, trials.size() - static_cast<std::size_t>(safe_trials),
+             safe_trials > 0 ? " (those the device ended in SAFE left out)" : "");
   if (timed > 0) {
     fmt::print(
         "completion time t_f vs first object-tray contact, successful trials: mean |error| {:.1f} ms, max {:.1f} ms\n",

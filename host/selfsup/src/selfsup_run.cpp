@@ -185,7 +185,7 @@ class Run {
     const dataset::Manifest m = dataset::Manifest::load(folder);
     if (m.entries().size() >= set.size()) return folder;
     begin("demonstrations", set.size());
-    sil::collect(set, folder, p_.seed, s_.threads, e_.progress);
+    sil::collect(set, folder, p_.seed, s_.threads, e_.progress, [this](const std::string& text) { note(text); });
     end();
     return folder;
   }

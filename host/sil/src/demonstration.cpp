@@ -6,8 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "turner/firmware/teleop_loop.hpp"
+#include "sil_device.hpp"
 #include "turner/sil/dynamixel_rig.hpp"
+#include "turner/sil/object_end.hpp"
 #include "turner/sil/sil_config.hpp"
 #include "turner/sil/sil_joint_bus.hpp"
 #include "turner/sil/task_plan.hpp"
@@ -15,7 +16,6 @@
 namespace turner::sil {
 namespace {
 
-constexpr double kPeriod_s = 0.002;
 // After the plan ends the arms rest a moment so that the object settles before the end image.
 constexpr double kSettle_s = 0.6;
 
@@ -78,9 +78,9 @@ task::CompletionTimeParameters sil_completion_time_parameters(const control::Con
 SilSession::SilSession(const ObjectSpec& object, bool with_cameras)
     : world_(std::make_unique<World>(object)),
       kinematics_(std::make_unique<BladeKinematics>(world_->model(), world_->model(ArmSide::leader))),
-      config_(sil_controller_config(*world_)),
-      controller_(std::make_unique<control::BilateralController>()) {
-  if (const auto error = controller_->configure(config_)) {
+      config_(sil_controller_config(*world_)) {
+  // Checked here, so that a refused configuration is reported when the session is made.
+  if (const auto error = control::validate(config_)) {
     char text[128];
     control::describe(*error, text);
     throw std::runtime_error(std::string("SIL controller configuration refused: ") + text);
@@ -171,18 +171,18 @@ vision::Image SilSession::capture(CameraView view) {
   return cameras_->capture(*world_, view);
 }
 
-dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec) {
+DemonstrationOutcome SilSession::demonstrate(const DemonstrationSpec& spec) {
   SilRig rig(*world_, crane_x7_servos());
   return demonstrate_on(spec, rig);
 }
 
-dataset::Episode SilSession::demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig) {
+DemonstrationOutcome SilSession::demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig) {
   rig.reset();
   return demonstrate_on(spec, rig);
 }
 
 template <typename Rig>
-dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& rig) {
+DemonstrationOutcome SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& rig) {
   if (spec.object.kind != world_->object().kind || spec.object.mass_kg != world_->object().mass_kg) {
     throw std::invalid_argument("demonstration " + spec.id + " asks for another object than this session's");
   }
@@ -224,44 +224,59 @@ dataset::Episode SilSession::demonstrate_on(const DemonstrationSpec& spec, Rig& 
     }
   }
 
-  firmware::TeleopLoop loop(rig.bus(), *controller_);
-  rig.begin_period();
-  if (!loop.start()) throw std::runtime_error("demonstration " + spec.id + ": the arms did not report their angles");
+  // The device as the operator finds it: booted, streaming every tick, switched to TELEOP.
+  SilDevice<firmware::DeviceEngine, Rig> device(rig, config_);
+  try {
+    device.boot();
+    device.request([](auto out) { return wire::encode_set_telemetry(1, out); }, "set_telemetry");
+    device.set_mode(wire::Mode::teleop);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error("demonstration " + spec.id + ": " + error.what());
+  }
   task::CompletionTimeDetector detector(sil_completion_time_parameters(config_));
   dataset::Episode::Truth truth{spec.position.x_m, spec.position.y_m, -1.0, false};
   const double duration = motion.duration_s() + kSettle_s;
   const auto ticks = static_cast<std::size_t>(std::ceil(duration / kPeriod_s));
   e.leader.reserve(ticks);
   e.follower.reserve(ticks);
-  for (std::size_t k = 0; k < ticks; ++k) {
-    const double t = static_cast<double>(k) * kPeriod_s;
-    if (k > 0) rig.begin_period();
-    if (const firmware::TickStatus status = loop.tick(); status == firmware::TickStatus::angles_missing) {
-      throw std::runtime_error("demonstration " + spec.id + ": the arms' angles did not arrive at period " +
-                               std::to_string(k));
-    }
-    const control::BilateralStep& step = loop.step();
-    e.leader.push_back(step.leader.response);
-    e.follower.push_back(step.follower.response);
-    detector.update(static_cast<float>(t), step.follower.response.theta[joint(1)],
-                    step.follower.response.omega[joint(2)], step.follower.response.tau[joint(2)]);
-    rig.advance(kPeriod_s, [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
-      return human.torque(time, q, qd);
-    });
+  // The episode is what the device streams in TELEOP: both arms' responses at 500 Hz.
+  const auto record = [&](const wire::TelemetrySample& s) {
+    if (s.mode != wire::Mode::teleop) return;
+    e.leader.push_back(s.leader);
+    e.follower.push_back(s.follower);
+    const auto t = static_cast<float>(static_cast<double>(e.follower.size() - 1) * kPeriod_s);
+    detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
+  };
+  const auto hand_torque = [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
+    return human.torque(time, q, qd);
+  };
+  for (std::size_t k = 0; k < ticks && device.mode() == wire::Mode::teleop; ++k) {
+    device.period(record, hand_torque);
     if (truth.object_tray_contact_s < 0.0 && world_->object_touches_tray())
       truth.object_tray_contact_s = world_->time();
     if (truth.turner_tray_contact_s < 0.0 && world_->turner_touches_tray())
       truth.turner_tray_contact_s = world_->time();
   }
+  DemonstrationOutcome out;
+  const wire::Status status = device.status();
+  out.final_mode = status.mode;
+  out.safe_reason = status.safe_reason;
+  out.joint_fault = status.joint_fault;
+  // In SAFE the operator lets go; the arms are held and the object settles before the image.
+  if (out.final_mode != wire::Mode::teleop) device.rest(static_cast<int>(std::lround(kSettle_s / kPeriod_s)));
   truth.object_on_tray = world_->object_rests_on_tray();
   e.truth = truth;
+  out.object_end = object_end(*world_);
   e.measured_completion_time_s = detector.completion_time() ? static_cast<double>(*detector.completion_time()) : -1.0;
   if (cameras_) {
     e.success = judge_tray(e.end_image);
   } else {
     e.success = truth.object_on_tray;
   }
-  return e;
+  // A demonstration the device stopped is not one the operator finished: never a success.
+  if (out.final_mode != wire::Mode::teleop) e.success = false;
+  out.episode = std::move(e);
+  return out;
 }
 
 }  // namespace turner::sil

@@ -82,7 +82,8 @@ void for_each_in_parallel(std::size_t count, int threads, bool with_cameras,
 }
 
 void collect(const std::vector<DemonstrationCondition>& conditions, const std::filesystem::path& folder,
-             std::uint64_t set_seed, int threads, const std::function<void(std::size_t, std::size_t)>& progress) {
+             std::uint64_t set_seed, int threads, const std::function<void(std::size_t, std::size_t)>& progress,
+             const std::function<void(const std::string&)>& note) {
   std::filesystem::create_directories(folder / "episodes");
   dataset::Manifest manifest = dataset::Manifest::load(folder);
   std::vector<std::size_t> todo;
@@ -102,7 +103,8 @@ void collect(const std::vector<DemonstrationCondition>& conditions, const std::f
       [&](std::size_t k, SilSession& session) {
         const DemonstrationCondition& c = conditions[todo[k]];
         const DemonstrationSpec spec = to_spec(c, set_seed);
-        const dataset::Episode e = session.demonstrate(spec);
+        const DemonstrationOutcome out = session.demonstrate(spec);
+        const dataset::Episode& e = out.episode;
         const std::string file = "episodes/" + e.id + ".h5";
         dataset::write_episode(e, folder / file);
         const std::lock_guard<std::mutex> lock(manifest_mutex);
@@ -111,6 +113,11 @@ void collect(const std::vector<DemonstrationCondition>& conditions, const std::f
                       e.measured_completion_time_s, 0});
         // Saved after every episode: an interruption loses at most the episodes in flight.
         manifest.save(folder);
+        if (out.final_mode == wire::Mode::safe && note) {
+          note(fmt::format("{}: the device entered SAFE ({}) at {:.3f} s; recorded as a failure", e.id,
+                           wire::safe_reason_text(out.safe_reason),
+                           static_cast<double>(e.follower.size()) / e.rate_hz));
+        }
         ++finished;
         if (progress) progress(finished, conditions.size());
       });

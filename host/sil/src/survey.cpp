@@ -7,7 +7,6 @@
 #include <mutex>
 
 #include "turner/sil/demonstration_set.hpp"
-#include "turner/sil/object_end.hpp"
 
 namespace turner::sil {
 
@@ -56,12 +55,13 @@ std::vector<SurveyTrial> survey(const SurveyOptions& o, const std::function<void
         if (o.replay_from_T_s) {
           DemonstrationCondition slow = c;
           slow.commanded_T_s = *o.replay_from_T_s;
-          const dataset::Episode recorded = session.demonstrate(to_spec(slow, o.seed));
+          const dataset::Episode recorded = session.demonstrate(to_spec(slow, o.seed)).episode;
           replay = leader_path(recorded, c.commanded_T_s / *o.replay_from_T_s);
           spec.replay = &*replay;
           spec.id += fmt::format("-replayed-from-T{:g}", *o.replay_from_T_s);
         }
-        const dataset::Episode e = session.demonstrate(spec);
+        const DemonstrationOutcome out = session.demonstrate(spec);
+        const dataset::Episode& e = out.episode;
         results[i] = {c.position,
                       c.commanded_T_s,
                       c.object.mass_kg,
@@ -72,7 +72,9 @@ std::vector<SurveyTrial> survey(const SurveyOptions& o, const std::function<void
                       e.truth->object_tray_contact_s,
                       std::hypot(e.command.x_m - e.truth->x_m, e.command.y_m - e.truth->y_m),
                       o.replay_from_T_s,
-                      object_end(session.world())};
+                      out.object_end,
+                      out.final_mode,
+                      out.safe_reason};
         const std::lock_guard<std::mutex> lock(progress_mutex);
         if (progress) progress(++done, conditions.size());
       });

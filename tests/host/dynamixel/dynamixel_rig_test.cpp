@@ -36,10 +36,15 @@ sil::DemonstrationSpec demonstration(sil::GridPosition where, double T, double m
 TEST(DynamixelRig, ADemonstrationMatchesTheSilJointBus) {
   sil::SilSession session(sil::object_spec(sil::ObjectKind::pancake, 0.03), true);
   const sil::DemonstrationSpec spec = demonstration(sil::GridPosition::upper_left, 8.0, 0.03);
-  const dataset::Episode direct = session.demonstrate(spec);
+  const sil::DemonstrationOutcome direct_outcome = session.demonstrate(spec);
   DynamixelRig rig(session.world(), sil::crane_x7_servos());
   rig.connect();
-  const dataset::Episode over_bus = session.demonstrate(spec, rig);
+  const sil::DemonstrationOutcome over_bus_outcome = session.demonstrate(spec, rig);
+  EXPECT_EQ(direct_outcome.final_mode, wire::Mode::teleop);
+  EXPECT_EQ(over_bus_outcome.final_mode, wire::Mode::teleop) << wire::safe_reason_text(over_bus_outcome.safe_reason);
+  EXPECT_EQ(over_bus_outcome.joint_fault.kind, wire::JointFaultKind::none);
+  const dataset::Episode& direct = direct_outcome.episode;
+  const dataset::Episode& over_bus = over_bus_outcome.episode;
   ASSERT_TRUE(direct.success);
   EXPECT_EQ(over_bus.success, direct.success);
   ASSERT_GT(over_bus.measured_completion_time_s, 0.0);

@@ -118,13 +118,14 @@ TEST(SelfsupRun, RunsEveryStageResumesWithoutRecomputingAndRefusesOtherFolders) 
   s.protocol = tiny();
   s.threads = 2;
 
-  // A damaged demonstration is reported by name and left out of training.
-  sil::collect(sil::paper_demonstration_set(), run / "demos", s.protocol.seed, 2, nullptr);
-  std::ofstream(run / "demos" / "episodes" / "demo-upper_left-T4-30g-1.h5", std::ios::trunc) << "not hdf5";
+  // A damaged demonstration is reported by name and left out of training (one that succeeded:
+  // training reads no other).
+  sil::collect(sil::paper_demonstration_set(), run / "demos", s.protocol.seed, 2, nullptr, nullptr);
+  std::ofstream(run / "demos" / "episodes" / "demo-upper_left-T4-90g-1.h5", std::ios::trunc) << "not hdf5";
 
   Captured first;
   ASSERT_TRUE(selfsup::run_selfsup(s, first.events()));
-  EXPECT_TRUE(first.noted("skipped demonstration demo-upper_left-T4-30g-1"));
+  EXPECT_TRUE(first.noted("skipped demonstration demo-upper_left-T4-90g-1"));
   for (const char* stage : {"train-original", "eval-original", "train-round1", "eval-round1", "train-round2",
                             "eval-round2", "eval-round2-float", "train-ablation1", "eval-ablation1",
                             "eval-fried_egg-before", "eval-hamburger_steak-before"}) {

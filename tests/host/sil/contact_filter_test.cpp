@@ -153,7 +153,7 @@ TEST(ContactFilter, ADemonstrationIsTheSameBitForBitWithAndWithoutIt) {
   {
     SilSession session(c.object, false);
     ASSERT_NE(mjcb_contactfilter, nullptr) << "the world installs the filter";
-    const turner::dataset::Episode e = session.demonstrate(spec);
+    const turner::dataset::Episode e = session.demonstrate(spec).episode;
     EXPECT_TRUE(e.success);
     write_episode(e, dir / "filtered.h5");
   }
@@ -161,7 +161,7 @@ TEST(ContactFilter, ADemonstrationIsTheSameBitForBitWithAndWithoutIt) {
   mjcb_contactfilter = nullptr;
   {
     SilSession session(c.object, false);
-    write_episode(session.demonstrate(spec), dir / "unfiltered.h5");
+    write_episode(session.demonstrate(spec).episode, dir / "unfiltered.h5");
   }
   mjcb_contactfilter = filter;
   EXPECT_EQ(contents(dir / "filtered.h5"), contents(dir / "unfiltered.h5"));

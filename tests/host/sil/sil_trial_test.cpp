@@ -2,9 +2,11 @@
 // the θ2 torque, checked against what only the simulation knows; and the inputs it refuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "../support/held_arms.hpp"
 #include "turner/dataset/episode_file.hpp"
@@ -85,7 +87,11 @@ TEST(SilDemonstration, SucceedsAndItsMeasurementsAgreeWithTheSimulation) {
   {
     SilSession session(c.object);
     EXPECT_LT(session.calibration().rms_residual_m(), 0.5e-3);
-    e = session.demonstrate(spec);
+    DemonstrationOutcome out = session.demonstrate(spec);
+    // The device stayed in TELEOP throughout.
+    EXPECT_EQ(out.final_mode, turner::wire::Mode::teleop) << turner::wire::safe_reason_text(out.safe_reason);
+    EXPECT_EQ(out.object_end, "tray");
+    e = std::move(out.episode);
     write_episode(e, dir / "a.h5");
   }
   ASSERT_TRUE(e.truth.has_value());
@@ -112,7 +118,7 @@ TEST(SilDemonstration, SucceedsAndItsMeasurementsAgreeWithTheSimulation) {
   // The same seed in a fresh session gives the same file, byte for byte.
   {
     SilSession session(c.object);
-    write_episode(session.demonstrate(spec), dir / "b.h5");
+    write_episode(session.demonstrate(spec).episode, dir / "b.h5");
   }
   EXPECT_EQ(contents(dir / "a.h5"), contents(dir / "b.h5"));
   fs::remove_all(dir);
@@ -128,13 +134,52 @@ TEST(SilDemonstration, AnOperatorWhoNeverMovesFailsAndNoCompletionTimeIsFound) {
   const JointTrajectory planned = plan_joint_motion(TaskPlan(spec.position, style), session.kinematics(), 1.0);
   const JointTrajectory still(0.01, std::vector<turner::PerJoint<double>>(400, planned.start()));
   spec.replay = &still;
-  const turner::dataset::Episode e = session.demonstrate(spec);
+  const DemonstrationOutcome out = session.demonstrate(spec);
+  EXPECT_EQ(out.final_mode, turner::wire::Mode::teleop);
+  const turner::dataset::Episode& e = out.episode;
   EXPECT_FALSE(e.success);
   ASSERT_TRUE(e.truth.has_value());
   EXPECT_FALSE(e.truth->object_on_tray);
   EXPECT_LT(e.truth->object_tray_contact_s, 0.0);
   EXPECT_LT(e.truth->turner_tray_contact_s, 0.0);
   EXPECT_LT(e.measured_completion_time_s, 0.0);
+}
+
+// The operator swings the leader's base joint through 1.2 rad in 0.2 s (9.4 rad/s at the
+// middle, twice the XM430's 4.8 rad/s no-load speed) a second into the demonstration: the
+// device's TELEOP logic puts it in SAFE at the velocity limit, and the episode — the device's
+// TELEOP telemetry — stops there and is a failure.
+TEST(SilDemonstration, AnOperatorWhoSpinsAJointPastItsVelocityLimitPutsTheDeviceInSafeAndFails) {
+  const DemonstrationCondition c = condition(GridPosition::upper_left, 8.0, 0.03, 1);
+  DemonstrationSpec spec = to_spec(c, 1);
+  SilSession session(c.object, false);
+  OperatorStyle style{};
+  style.put_time_s = 8.0;
+  const JointTrajectory planned = plan_joint_motion(TaskPlan(spec.position, style), session.kinematics(), 1.0);
+  constexpr double kStep_s = 0.01;
+  constexpr double kSwingStart_s = 1.0, kSwing_s = 0.2, kSwing_rad = 1.2;
+  std::vector<turner::PerJoint<double>> path(300, planned.start());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double u = std::clamp((static_cast<double>(k) * kStep_s - kSwingStart_s) / kSwing_s, 0.0, 1.0);
+    path[k][turner::joint(1)] += kSwing_rad * (1.0 - std::cos(std::numbers::pi * u)) / 2.0;
+  }
+  const JointTrajectory swing(kStep_s, std::move(path));
+  spec.replay = &swing;
+  const DemonstrationOutcome out = session.demonstrate(spec);
+  EXPECT_EQ(out.final_mode, turner::wire::Mode::safe);
+  EXPECT_EQ(out.safe_reason, turner::wire::SafeReason::joint_limit) << turner::wire::safe_reason_text(out.safe_reason);
+  const turner::dataset::Episode& e = out.episode;
+  EXPECT_FALSE(e.success);
+  // Recorded until the device left TELEOP, in the swing: not the 3.6 s the path and the
+  // settling take.
+  const double recorded_s = static_cast<double>(e.follower.size()) / e.rate_hz;
+  EXPECT_GT(recorded_s, kSwingStart_s);
+  EXPECT_LT(recorded_s, kSwingStart_s + kSwing_s);
+  ASSERT_EQ(e.leader.size(), e.follower.size());
+  // The last sample streamed in TELEOP was still within the limit, and fast.
+  const float last_omega = std::abs(e.leader.back().omega[turner::joint(1)]);
+  EXPECT_GT(last_omega, 3.0f);
+  EXPECT_LE(last_omega, session.controller_config().limits.velocity_rad_s[turner::joint(1)]);
 }
 
 // The object left where a fast put can leave it: its pose set, then let settle with the arms

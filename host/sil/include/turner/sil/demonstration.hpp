@@ -1,8 +1,11 @@
 // A demonstration in the SIL world, as the paper collects one (Sec. IV-A, V-A): the object is
 // placed, the plate camera takes the start image, the operator scoops, carries and puts it
-// under four-channel bilateral control run by the firmware's teleoperation loop, the tray
-// camera takes the end image, and the paper's measurements label the episode: success from
-// the end image, (x, y) from the start image, t_f from θ2's reaction torque.
+// under four-channel bilateral control run by the device in TELEOP mode — the firmware's
+// Application, as for autonomous trials — the tray camera takes the end image, and the
+// paper's measurements label the episode: success from the end image, (x, y) from the start
+// image, t_f from θ2's reaction torque. The episode is the device's telemetry; a
+// demonstration the device ends in SAFE (a joint past its velocity or angle limit, a torque
+// held at its limit, a servo fault) is a failure.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "turner/control/bilateral_controller.hpp"
+#include "turner/control/controller_config.hpp"
 #include "turner/dataset/episode.hpp"
 #include "turner/sil/cameras.hpp"
 #include "turner/sil/kinematics.hpp"
@@ -20,6 +23,7 @@
 #include "turner/task/completion_time_detector.hpp"
 #include "turner/vision/hsv_mask.hpp"
 #include "turner/vision/plate_calibration.hpp"
+#include "turner/wire/messages.hpp"
 
 namespace turner::sil {
 
@@ -33,6 +37,18 @@ struct DemonstrationSpec {
   // Replaces the operator's own plan by a recorded leader motion, time-scaled: the
   // "same path, replayed faster" of a time-compressed demonstration.
   const JointTrajectory* replay = nullptr;
+};
+
+struct DemonstrationOutcome {
+  dataset::Episode episode;
+  // The device's mode at the end of the demonstration: teleop, or safe with its reason (the
+  // episode then stops at the tick SAFE was entered and is a failure). Neither the episode
+  // file nor the manifest has a field for it.
+  wire::Mode final_mode = wire::Mode::teleop;
+  wire::SafeReason safe_reason = wire::SafeReason::none;
+  wire::JointFault joint_fault;  // from the device's status (Dynamixel path)
+  // Where the object ended, from the simulation (object_end.hpp; never for labels).
+  std::string object_end;
 };
 
 // How a human varies from trial to trial (timing as the paper measured for its operators:
@@ -67,10 +83,12 @@ class SilSession {
   // EGL stack (the message names the packages) or an unknown object.
   explicit SilSession(const ObjectSpec& object, bool with_cameras = true);
 
-  dataset::Episode demonstrate(const DemonstrationSpec& spec);
-  // The same demonstration with the firmware's Dynamixel driver between the controller and
-  // the arms: emulated servos over pseudo-terminals (the rig must be on this session's world).
-  dataset::Episode demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig);
+  // Throws std::runtime_error when the arms do not report their angles or the device refuses
+  // TELEOP.
+  DemonstrationOutcome demonstrate(const DemonstrationSpec& spec);
+  // The same demonstration with the firmware's Dynamixel driver between the device and the
+  // arms: emulated servos over pseudo-terminals (the rig must be on this session's world).
+  DemonstrationOutcome demonstrate(const DemonstrationSpec& spec, DynamixelRig& rig);
 
   [[nodiscard]] World& world() { return *world_; }
   [[nodiscard]] const control::ControllerConfig& controller_config() const { return config_; }
@@ -93,7 +111,7 @@ class SilSession {
 
  private:
   template <typename Rig>
-  dataset::Episode demonstrate_on(const DemonstrationSpec& spec, Rig& rig);
+  DemonstrationOutcome demonstrate_on(const DemonstrationSpec& spec, Rig& rig);
   void calibrate_plate_camera();
   void settle(double seconds);
 
@@ -101,7 +119,6 @@ class SilSession {
   std::unique_ptr<BladeKinematics> kinematics_;
   std::unique_ptr<Cameras> cameras_;
   control::ControllerConfig config_;
-  std::unique_ptr<control::BilateralController> controller_;
   vision::PlateCalibration calibration_;
   vision::Region tray_region_{};
 };

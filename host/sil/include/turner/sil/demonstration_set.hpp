@@ -39,8 +39,11 @@ void for_each_in_parallel(std::size_t count, int threads, bool with_cameras,
 
 // Records the demonstrations into folder (episodes/<id>.h5 and manifest.json), skipping
 // those the manifest already lists with their file present: an interrupted collection picks
-// up where it stopped. progress(done, total) is called as episodes finish.
+// up where it stopped. progress(done, total) is called as episodes finish; note(text) for each
+// demonstration the device ended in SAFE, which is recorded as a failure (the manifest has no
+// field for the reason, so the note names it).
 void collect(const std::vector<DemonstrationCondition>& conditions, const std::filesystem::path& folder,
-             std::uint64_t set_seed, int threads, const std::function<void(std::size_t, std::size_t)>& progress);
+             std::uint64_t set_seed, int threads, const std::function<void(std::size_t, std::size_t)>& progress,
+             const std::function<void(const std::string&)>& note);
 
 }  // namespace turner::sil

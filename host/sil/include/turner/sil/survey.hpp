@@ -26,6 +26,9 @@ struct SurveyTrial {
   double position_error_m;   // start image vs true position
   std::optional<double> replayed_from_T_s;
   std::string object_end;  // where the object ended, from the simulation (object_end.hpp)
+  // teleop, or safe when the device stopped the demonstration (then never a success).
+  wire::Mode end_mode = wire::Mode::teleop;
+  wire::SafeReason safe_reason = wire::SafeReason::none;
 };
 
 struct SurveyOptions {
