@@ -44,8 +44,9 @@ void collect(const CollectOptions& o) {
   int timed = 0;
   // t_f against the simulation's contacts: the object's first with the tray (the put itself)
   // and the turner's (what θ2's reaction torque feels).
-  double worst_truth_error = 0.0;
-  double worst_turner_error = 0.0;
+  double worst_truth_error = 0.0, sum_truth_error = 0.0;
+  double worst_turner_error = 0.0, sum_turner_error = 0.0;
+  int against_turner = 0;
   int within_20ms = 0;
   int against_truth = 0;
   for (const auto& entry : manifest.entries()) {
@@ -61,12 +62,15 @@ void collect(const CollectOptions& o) {
     if (e.truth && e.truth->object_tray_contact_s >= 0.0) {
       const double truth_error = std::abs(entry.completion_time_s - e.truth->object_tray_contact_s);
       worst_truth_error = std::max(worst_truth_error, truth_error);
+      sum_truth_error += truth_error;
       within_20ms += truth_error <= 0.020 ? 1 : 0;
       ++against_truth;
     }
     if (e.truth && e.truth->turner_tray_contact_s >= 0.0) {
-      worst_turner_error =
-          std::max(worst_turner_error, std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s));
+      const double turner_error = std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s);
+      worst_turner_error = std::max(worst_turner_error, turner_error);
+      sum_turner_error += turner_error;
+      ++against_turner;
     }
   }
   fmt::print("{} demonstrations in {} ({} successful), manifest {}/{}\n", manifest.entries().size(), o.out, successes,
@@ -77,9 +81,12 @@ void collect(const CollectOptions& o) {
         "t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
         mean, sum_squared_error / timed - mean * mean);
     fmt::print(
-        "t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms, {} of {} within 20 ms\n",
-        1000.0 * worst_truth_error, within_20ms, against_truth);
-    fmt::print("t_f against the turner's first tray contact: max |error| {:.1f} ms\n", 1000.0 * worst_turner_error);
+        "t_f against the first object–tray contact in the simulation: mean |error| {:.1f} ms, max {:.1f} ms, {} of {} "
+        "within 20 ms\n",
+        against_truth ? 1000.0 * sum_truth_error / against_truth : 0.0, 1000.0 * worst_truth_error, within_20ms,
+        against_truth);
+    fmt::print("t_f against the turner's first tray contact: mean |error| {:.1f} ms, max {:.1f} ms\n",
+               against_turner ? 1000.0 * sum_turner_error / against_turner : 0.0, 1000.0 * worst_turner_error);
   }
 }
 
