@@ -30,8 +30,12 @@ struct CollectOptions {
 void collect(const CollectOptions& o) {
   const auto set = sil::paper_demonstration_set();
   Progress bar("demonstrations", set.size());
-  sil::collect(set, o.out, o.seed, o.threads, [&](std::size_t done, std::size_t) { bar.update(done); });
+  std::vector<std::string> notes;
+  sil::collect(
+      set, o.out, o.seed, o.threads, [&](std::size_t done, std::size_t) { bar.update(done); },
+      [&](const std::string& text) { notes.push_back(text); });
   bar.finish();
+  for (const std::string& text : notes) fmt::print(stderr, "{}\n", text);
   const dataset::Manifest manifest = dataset::Manifest::load(o.out);
   int successes = 0;
   double worst_time_error = 0.0;
@@ -40,8 +44,9 @@ void collect(const CollectOptions& o) {
   int timed = 0;
   // t_f against the simulation's contacts: the object's first with the tray (the put itself)
   // and the turner's (what θ2's reaction torque feels).
-  double worst_truth_error = 0.0;
-  double worst_turner_error = 0.0;
+  double worst_truth_error = 0.0, sum_truth_error = 0.0;
+  double worst_turner_error = 0.0, sum_turner_error = 0.0;
+  int against_turner = 0;
   int within_20ms = 0;
   int against_truth = 0;
   for (const auto& entry : manifest.entries()) {
@@ -57,12 +62,15 @@ void collect(const CollectOptions& o) {
     if (e.truth && e.truth->object_tray_contact_s >= 0.0) {
       const double truth_error = std::abs(entry.completion_time_s - e.truth->object_tray_contact_s);
       worst_truth_error = std::max(worst_truth_error, truth_error);
+      sum_truth_error += truth_error;
       within_20ms += truth_error <= 0.020 ? 1 : 0;
       ++against_truth;
     }
     if (e.truth && e.truth->turner_tray_contact_s >= 0.0) {
-      worst_turner_error =
-          std::max(worst_turner_error, std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s));
+      const double turner_error = std::abs(entry.completion_time_s - e.truth->turner_tray_contact_s);
+      worst_turner_error = std::max(worst_turner_error, turner_error);
+      sum_turner_error += turner_error;
+      ++against_turner;
     }
   }
   fmt::print("{} demonstrations in {} ({} successful), manifest {}/{}\n", manifest.entries().size(), o.out, successes,
@@ -73,9 +81,12 @@ void collect(const CollectOptions& o) {
         "t_f − T over the successful ones: mean {:.3f} s, variance {:.3f} s² (the paper's operators: 0.17 s, 0.46)\n",
         mean, sum_squared_error / timed - mean * mean);
     fmt::print(
-        "t_f against the first object–tray contact in the simulation: max |error| {:.1f} ms, {} of {} within 20 ms\n",
-        1000.0 * worst_truth_error, within_20ms, against_truth);
-    fmt::print("t_f against the turner's first tray contact: max |error| {:.1f} ms\n", 1000.0 * worst_turner_error);
+        "t_f against the first object–tray contact in the simulation: mean |error| {:.1f} ms, max {:.1f} ms, {} of {} "
+        "within 20 ms\n",
+        against_truth ? 1000.0 * sum_truth_error / against_truth : 0.0, 1000.0 * worst_truth_error, within_20ms,
+        against_truth);
+    fmt::print("t_f against the turner's first tray contact: mean |error| {:.1f} ms, max {:.1f} ms\n",
+               against_turner ? 1000.0 * sum_turner_error / against_turner : 0.0, 1000.0 * worst_turner_error);
   }
 }
 
@@ -129,7 +140,7 @@ void survey(const SurveyCommandOptions& o) {
   int successes = 0, disagreements = 0;
   double worst_time_error = 0.0, sum_time_error = 0.0, worst_position_error = 0.0;
   int timed = 0;
-  std::map<std::string, int> failure_ends;
+  std::map<std::string, int> failure_ends, safe_ends;
   for (const auto& t : trials) {
     auto& cell = cells[{static_cast<int>(t.position), t.commanded_T_s}];
     cell.second++;
@@ -153,10 +164,15 @@ void survey(const SurveyCommandOptions& o) {
       }
     } else {
       failure_ends[t.object_end]++;
-      fmt::print("  failed: {} T={:g} s {:.0f} g trial {}: the object ended: {}\n", sil::position_name(t.position),
-                 t.commanded_T_s, t.mass_kg * 1000.0, t.trial, t.object_end);
+      const bool safe = t.end_mode == wire::Mode::safe;
+      if (safe) safe_ends[wire::safe_reason_text(t.safe_reason)]++;
+      fmt::print("  failed: {} T={:g} s {:.0f} g trial {}: {}the object ended: {}\n", sil::position_name(t.position),
+                 t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
+                 safe ? fmt::format("the device entered SAFE ({}); ", wire::safe_reason_text(t.safe_reason)) : "",
+                 t.object_end);
     }
-    if (t.success_vision != t.success_truth) {
+    // A demonstration the device stopped is a failure whatever the tray shows: not the judge's.
+    if (t.end_mode == wire::Mode::teleop && t.success_vision != t.success_truth) {
       ++disagreements;
       fmt::print("  disagreement: {} T={:g} s {:.0f} g trial {}: the tray image says {}, the simulation {}\n",
                  sil::position_name(t.position), t.commanded_T_s, t.mass_kg * 1000.0, t.trial,
@@ -180,8 +196,18 @@ void survey(const SurveyCommandOptions& o) {
     for (const auto& [end, n] : failure_ends) ends += fmt::format("{}{} {}", ends.empty() ? "" : ", ", end, n);
     fmt::print("failures by where the object ended (simulation): {}\n", ends);
   }
-  fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials\n", disagreements,
-             trials.size());
+  int safe_trials = 0;
+  if (!safe_ends.empty()) {
+    std::string reasons;
+    for (const auto& [reason, n] : safe_ends) {
+      reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", reason, n);
+      safe_trials += n;
+    }
+    fmt::print("failures the device ended in SAFE: {} ({})\n", safe_trials, reasons);
+  }
+  fmt::print("vision judge vs simulation (object resting on the tray): {} disagreements in {} trials{}\n",
+             disagreements, trials.size() - static_cast<std::size_t>(safe_trials),
+             safe_trials > 0 ? " (those the device ended in SAFE left out)" : "");
   if (timed > 0) {
     fmt::print(
         "completion time t_f vs first object-tray contact, successful trials: mean |error| {:.1f} ms, max {:.1f} ms\n",
