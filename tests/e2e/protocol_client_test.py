@@ -256,9 +256,11 @@ def dynamixel(work):
     check(min(means) / 2 <= int(cycle.group(1)) <= 2 * max(means), f"mean bus cycle {printed['joint bus']}: {means}")
 
     wait_for(emulator, "follower joint 4 overload")
+    # The alert bit sends the device to SAFE; the servo's Hardware Error Status, the fault's
+    # code, is read by the bus's next request (arm_servos.hpp), a period or more later.
     for _ in range(50):
         s = client.request(pc.status())
-        if s["mode"] == "safe":
+        if s["mode"] == "safe" and s["joint_fault"]["code"] != 0:
             break
         time.sleep(0.2)
     client.link.close()
