@@ -91,6 +91,17 @@ def turner_status(port):
     return {line[:10].strip(): line[11:] for line in r.stdout.splitlines() if line[:10].strip()}
 
 
+def statuses_around_turner_status(client, port):
+    """The status this client decodes, then what `turner status` prints (the port is its alone
+    meanwhile), then the status again from a new client: returns the three and that client."""
+    before = client.request(pc.status())
+    client.link.close()
+    printed = turner_status(port)
+    client = pc.Client(pc.Link(port))
+    client.request(pc.hello())
+    return before, printed, client.request(pc.status()), client
+
+
 def uploads(client, blob, max_chunk):
     """A damaged blob, wrong announced CRCs, a chunk too large, then the intact blob."""
     check(zlib.crc32(blob) == RESIDUE, f"the CRC over the whole blob is {zlib.crc32(blob):08x}, not the residue")
@@ -243,12 +254,7 @@ def dynamixel(work):
     wait_for(emulator, "all 16 servos in current mode, torque on")
     client = pc.Client(pc.Link(port))
     client.request(pc.hello())
-    before = client.request(pc.status())
-    client.link.close()
-    printed = turner_status(port)
-    client = pc.Client(pc.Link(port))
-    client.request(pc.hello())
-    after = client.request(pc.status())
+    before, printed, after, client = statuses_around_turner_status(client, port)
     cycle = re.match(r"cycle mean (\d+) us, worst (\d+) us", printed.get("joint bus", ""))
     check(cycle and before["bus_cycle_us"] <= int(cycle.group(2)) <= after["bus_cycle_us"] and
           0 < int(cycle.group(1)) <= int(cycle.group(2)), f"bus cycle: {printed} vs {before} and {after}")
@@ -391,14 +397,7 @@ def main():
         client.request(pc.upload_begin(len(blob), pc.upload_crc(blob)))
         client.request(pc.upload_chunk(0, blob[:hello["max_chunk"]]))
         client.request(pc.set_telemetry(250))
-        before = client.request(pc.status())
-        client.link.close()
-
-        printed = turner_status(port)
-
-        client = pc.Client(pc.Link(port))
-        client.request(pc.hello())
-        after = client.request(pc.status())
+        before, printed, after, client = statuses_around_turner_status(client, port)
         compare_status(hello, before, printed, after)
         client.link.close()
         dynamixel(work)

@@ -93,14 +93,7 @@ class Device final : public AutonomousDevice::Parts {
     e.leader.reserve(ticks);
     e.follower.reserve(ticks);
     const double t0 = world.time();
-    // The episode is what the device streams: its telemetry at 500 Hz.
-    const auto record = [&](const wire::TelemetrySample& s) {
-      if (s.mode != wire::Mode::autonomous) return;
-      e.leader.push_back(s.leader);
-      e.follower.push_back(s.follower);
-      const auto t = static_cast<float>(static_cast<double>(e.follower.size() - 1) * kPeriod_s);
-      detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
-    };
+    const auto record = episode_recorder(e, detector, wire::Mode::autonomous);
     for (std::size_t k = 0; k < ticks && device_.mode() == wire::Mode::autonomous; ++k) {
       device_.period(record, kNoHand);
       if (truth.object_tray_contact_s < 0.0 && world.object_touches_tray())

@@ -239,14 +239,7 @@ DemonstrationOutcome SilSession::demonstrate_on(const DemonstrationSpec& spec, R
   const auto ticks = static_cast<std::size_t>(std::ceil(duration / kPeriod_s));
   e.leader.reserve(ticks);
   e.follower.reserve(ticks);
-  // The episode is what the device streams in TELEOP: both arms' responses at 500 Hz.
-  const auto record = [&](const wire::TelemetrySample& s) {
-    if (s.mode != wire::Mode::teleop) return;
-    e.leader.push_back(s.leader);
-    e.follower.push_back(s.follower);
-    const auto t = static_cast<float>(static_cast<double>(e.follower.size() - 1) * kPeriod_s);
-    detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
-  };
+  const auto record = episode_recorder(e, detector, wire::Mode::teleop);
   const auto hand_torque = [&](double time, const PerJoint<double>& q, const PerJoint<double>& qd) {
     return human.torque(time, q, qd);
   };

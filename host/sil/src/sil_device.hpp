@@ -21,10 +21,13 @@
 #include <vector>
 
 #include "turner/control/bilateral_controller.hpp"
+#include "turner/dataset/episode.hpp"
 #include "turner/firmware/application.hpp"
 #include "turner/hal/ram_flash.hpp"
 #include "turner/hal/sil/packet_pipe.hpp"
 #include "turner/nn/model_blob.hpp"
+#include "turner/robot/joints.hpp"
+#include "turner/task/completion_time_detector.hpp"
 #include "turner/wire/device_error.hpp"
 #include "turner/wire/messages.hpp"
 
@@ -36,6 +39,18 @@ inline constexpr std::size_t kSlotBytes = 256 * 1024;
 inline constexpr std::size_t kSectorBytes = 4096;
 // The host's heartbeat: every 100 ms, well inside the link timeout of autonomous mode.
 inline constexpr std::uint32_t kHeartbeatTicks = 50;
+
+// The episode is what the device streams: its telemetry samples taken in `mode` at 500 Hz,
+// each also given to the t_f detector.
+inline auto episode_recorder(dataset::Episode& e, task::CompletionTimeDetector& detector, wire::Mode mode) {
+  return [&e, &detector, mode](const wire::TelemetrySample& s) {
+    if (s.mode != mode) return;
+    e.leader.push_back(s.leader);
+    e.follower.push_back(s.follower);
+    const auto t = static_cast<float>(static_cast<double>(e.follower.size() - 1) * kPeriod_s);
+    detector.update(t, s.follower.theta[joint(1)], s.follower.omega[joint(2)], s.follower.tau[joint(2)]);
+  };
+}
 
 // No hand on the leader: the robot alone, or arms left to come to rest.
 inline constexpr auto kNoHand = [](double, const PerJoint<double>&, const PerJoint<double>&) {
